@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# One executable per folder; every test_*.cpp in it is picked up.
+function(fsi_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FSI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+endfunction()
+
+fsi_test_suite(sph_unit_tests unit sph)
+fsi_test_suite(fluid_tests fluid fluid_core sph)
+fsi_test_suite(solid_tests solid solid_core sph)
