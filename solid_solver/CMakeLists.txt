@@ -1,5 +1,8 @@
 file(GLOB SOLID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SOLID_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+if(NOT SOLID_SOURCES)
+  return()
+endif()
 add_library(solid_core STATIC ${SOLID_SOURCES})
 target_link_libraries(solid_core PUBLIC sph)
 

@@ -1,0 +1,102 @@
+// The cell-linked-list search must find exactly the pairs a brute-force search finds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <utility>
+
+#include "sph/cell_grid.hpp"
+#include "sph/neighbour_list.hpp"
+
+namespace {
+
+template <int D>
+std::vector<sph::Vec<D>> random_points(std::size_t n, double extent, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, extent);
+  std::vector<sph::Vec<D>> x(n);
+  for (auto& p : x)
+    for (int k = 0; k < D; ++k) p[k] = u(gen);
+  return x;
+}
+
+template <int D>
+void expect_matches_brute_force(const std::vector<sph::Vec<D>>& targets,
+                                const std::vector<sph::Vec<D>>& sources,
+                                const sph::PeriodicBox<D>& box, bool same_set) {
+  sph::Kernel<D> kernel(sph::KernelType::WendlandC2, 0.065);
+  sph::CellGrid<D> grid;
+  grid.build(sources, kernel.support(), box);
+  sph::NeighbourList<D> list;
+  sph::build_neighbour_list(list, targets, sources, grid, kernel, box, same_set);
+
+  std::size_t brute_pairs = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    std::set<std::uint32_t> expected;
+    for (std::size_t j = 0; j < sources.size(); ++j) {
+      if (same_set && i == j) continue;
+      if (box.displacement(targets[i], sources[j]).norm() < kernel.support())
+        expected.insert(static_cast<std::uint32_t>(j));
+    }
+    std::set<std::uint32_t> found;
+    for (auto p = list.begin(i); p < list.end(i); ++p) {
+      found.insert(list.index[p]);
+      const auto d = box.displacement(targets[i], sources[list.index[p]]);
+      EXPECT_NEAR(list.distance[p], d.norm(), 1e-14);
+      EXPECT_NEAR((list.direction[p] - d / d.norm()).norm(), 0.0, 1e-12);
+      EXPECT_DOUBLE_EQ(list.kernel_derivative[p], kernel.derivative(d.norm()));
+    }
+    EXPECT_EQ(found, expected) << "target " << i;
+    EXPECT_EQ(found.size(), list.end(i) - list.begin(i)) << "duplicate pair at target " << i;
+    brute_pairs += expected.size();
+  }
+  EXPECT_EQ(list.pairs(), brute_pairs);
+  EXPECT_GT(brute_pairs, targets.size());  // the test exercises real neighbourhoods
+}
+
+TEST(NeighbourList, MatchesBruteForceIn2D) {
+  auto x = random_points<2>(1500, 1.0, 1);
+  expect_matches_brute_force<2>(x, x, sph::PeriodicBox<2>{}, true);
+}
+
+TEST(NeighbourList, MatchesBruteForceIn3D) {
+  auto x = random_points<3>(1500, 0.5, 2);
+  expect_matches_brute_force<3>(x, x, sph::PeriodicBox<3>{}, true);
+}
+
+TEST(NeighbourList, MatchesBruteForceAcrossPeriodicBoundaries) {
+  auto x = random_points<2>(1200, 1.0, 3);
+  sph::PeriodicBox<2> box{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+  expect_matches_brute_force<2>(x, x, box, true);
+  sph::PeriodicBox<3> box3{{0.0, 0.0, 0.0}, {0.5, 0.5, 0.5}, {true, false, true}};
+  auto y = random_points<3>(1200, 0.5, 4);
+  expect_matches_brute_force<3>(y, y, box3, true);
+}
+
+TEST(NeighbourList, MatchesBruteForceBetweenTwoSets) {
+  auto fluid = random_points<2>(800, 1.0, 5);
+  auto wall = random_points<2>(600, 1.2, 6);
+  expect_matches_brute_force<2>(fluid, wall, sph::PeriodicBox<2>{}, false);
+}
+
+TEST(NeighbourList, SortedOrderIsAPermutationGroupedByCell) {
+  auto x = random_points<3>(2000, 1.0, 7);
+  sph::CellGrid<3> grid;
+  grid.build(x, 0.13, sph::PeriodicBox<3>{});
+  auto order = grid.sorted();
+  std::vector<std::uint32_t> cells;
+  for (auto i : order) cells.push_back(grid.cell_of_particle()[i]);
+  EXPECT_TRUE(std::is_sorted(cells.begin(), cells.end()));
+  std::sort(order.begin(), order.end());
+  for (std::uint32_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
+}
+
+TEST(NeighbourList, RejectsPeriodicAxisShorterThanThreeSupports) {
+  auto x = random_points<2>(10, 0.2, 8);
+  sph::CellGrid<2> grid;
+  sph::PeriodicBox<2> box{{0.0, 0.0}, {0.2, 0.2}, {true, false}};
+  EXPECT_THROW(grid.build(x, 0.13, box), std::invalid_argument);
+}
+
+}  // namespace
