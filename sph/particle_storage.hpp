@@ -32,8 +32,8 @@ class ParticleStorage {
     size_ = n;
     owned_ = n;
     for (auto& [name, field] : scalars_) field.data->resize(n, 0.0);
-    for (auto& [name, field] : vectors_) field.data->resize(n, Vec<D>::Zero());
-    for (auto& [name, field] : matrices_) field.data->resize(n, Mat<D>::Zero());
+    for (auto& [name, field] : vectors_) field.data->resize(n, Vec<D>(Vec<D>::Zero()));
+    for (auto& [name, field] : matrices_) field.data->resize(n, Mat<D>(Mat<D>::Zero()));
     ids_.resize(n);
   }
 
@@ -42,10 +42,10 @@ class ParticleStorage {
     return add(scalars_, name, written, 0.0);
   }
   std::vector<Vec<D>>& add_vector(const std::string& name, bool written = true) {
-    return add(vectors_, name, written, Vec<D>::Zero());
+    return add(vectors_, name, written, Vec<D>(Vec<D>::Zero()));
   }
   std::vector<Mat<D>>& add_matrix(const std::string& name, bool written = false) {
-    return add(matrices_, name, written, Mat<D>::Zero());
+    return add(matrices_, name, written, Mat<D>(Mat<D>::Zero()));
   }
 
   std::vector<double>& scalar(const std::string& name) { return get(scalars_, name); }

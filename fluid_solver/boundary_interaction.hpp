@@ -1,0 +1,58 @@
+// Fluid-boundary pair formulas (seed paper Eqs. 16-21). Fixed walls and moving solid interface
+// points use exactly these functions; only the boundary velocity and acceleration differ.
+#pragma once
+
+#include <algorithm>
+
+#include "fluid_solver/riemann_solver.hpp"
+#include "sph/vector_types.hpp"
+
+namespace fluid {
+
+using sph::Vec;
+
+// Eq. 18: pressure of the dummy state of boundary particle a seen from fluid particle i,
+//   p_a^d = p_i + rho_i max(0, (g - dv_a/dt) . n) (r_ia . n).
+// The normal n is taken along the pair direction e_ia (from i to a). For a flat wall this is
+// the same expression; for a wall of any orientation it gives the exact hydrostatic difference
+// rho g . (r_a - r_i), and it needs no normal at corners, where a normal is ill defined.
+template <int D>
+double dummy_pressure(double pressure_i, double density_i, double distance, const Vec<D>& e_ia,
+                      const Vec<D>& gravity, const Vec<D>& boundary_acceleration) {
+  return pressure_i +
+         density_i * distance * std::max(0.0, (gravity - boundary_acceleration).dot(e_ia));
+}
+
+// Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the
+// pair average equals the boundary velocity (no penetration, no slip). The seed prints the
+// indices the other way round; the mirrored form is the one of Zhang et al. (2021a) it cites.
+template <int D>
+Vec<D> dummy_velocity(const Vec<D>& velocity_i, const Vec<D>& boundary_velocity) {
+  return 2.0 * boundary_velocity - velocity_i;
+}
+
+// Eq. 16 (and Eq. 20 with opposite sign): the density-weighted interface pressure
+// (p_i rho_a^d + p_a^d rho_i) / (rho_i + rho_a^d), plus the limited acoustic dissipation of
+// Eq. 4 for the velocity jump between i and its dummy state, which keeps fluid particles from
+// penetrating a boundary during an impact.
+inline double boundary_interface_pressure(const LowDissipationRiemannSolver& riemann,
+                                          double pressure_i, double density_i,
+                                          double pressure_dummy, double density_dummy,
+                                          double velocity_jump) {
+  const double average = (pressure_i * density_dummy + pressure_dummy * density_i) /
+                         (density_i + density_dummy);
+  const double rho_bar = 0.5 * (density_i + density_dummy);
+  return average +
+         0.5 * riemann.limiter(velocity_jump) * rho_bar * riemann.sound_speed() * velocity_jump;
+}
+
+// Eqs. 17/21 share this pair factor: 2 eta (v_i - v_a^d) / (|r_ia| + 0.01 h) dW/dr, a force per
+// unit volume squared; multiplied by V_i V_a it is the viscous force on i.
+template <int D>
+Vec<D> viscous_pair_term(double dynamic_viscosity, const Vec<D>& velocity_difference,
+                         double distance, double smoothing_length, double kernel_derivative) {
+  return 2.0 * dynamic_viscosity * velocity_difference * kernel_derivative /
+         (distance + 0.01 * smoothing_length);
+}
+
+}  // namespace fluid

@@ -1,0 +1,307 @@
+#include "fluid_solver/fluid_system.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fluid_solver/boundary_interaction.hpp"
+
+namespace fluid {
+
+namespace {
+
+// Particles per task: large enough that a task outweighs TBB's scheduling cost (~1 us),
+// small enough that two cores share a 7,000-particle body evenly.
+constexpr std::size_t grain = 512;
+
+template <class Body>
+void parallel_particles(std::size_t n, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) body(i);
+  });
+}
+
+}  // namespace
+
+template <int D>
+double lattice_number_density(const sph::Kernel<D>& kernel, double dx) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx)) + 1;
+  const double cell_volume = std::pow(dx, D);
+  double sum = 0.0;
+  std::array<int, D> k;
+  k.fill(-reach);
+  while (true) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += std::pow(k[d] * dx, 2);
+    sum += kernel.value(std::sqrt(r2));
+    int d = 0;
+    while (d < D && k[d] == reach) k[d++] = -reach;
+    if (d == D) break;
+    ++k[d];
+  }
+  return sum * cell_volume;
+}
+
+template <int D>
+FluidSystem<D>::FluidSystem(std::unique_ptr<FluidBody<D>> fluid, double particle_spacing,
+                            sph::Kernel<D> kernel, double reference_speed,
+                            sph::PeriodicBox<D> box)
+    : fluid_(std::move(fluid)),
+      dx_(particle_spacing),
+      kernel_(kernel),
+      reference_speed_(reference_speed),
+      box_(box),
+      riemann_(fluid_->eos.sound_speed),
+      lattice_number_density_(lattice_number_density(kernel, particle_spacing)) {}
+
+template <int D>
+BoundaryBody<D>& FluidSystem<D>::add_boundary(std::unique_ptr<BoundaryBody<D>> body) {
+  boundaries_.push_back(std::move(body));
+  boundary_grids_.emplace_back();
+  boundary_grid_built_.push_back(false);
+  boundary_pairs_.emplace_back();
+  return *boundaries_.back();
+}
+
+template <int D>
+void FluidSystem<D>::sort_fluid_by_cell() {
+  fluid_grid_.build(fluid_->position, kernel_.support(), box_);
+  fluid_->particles.reorder(fluid_grid_.sorted());
+}
+
+template <int D>
+void FluidSystem<D>::update_configuration() {
+  FluidBody<D>& f = *fluid_;
+  if (box_.any()) {
+    parallel_particles(f.size(), [&](std::size_t i) { box_.wrap(f.position[i]); });
+  }
+  if (sort_interval > 0 && configurations_ % sort_interval == 0) sort_fluid_by_cell();
+  ++configurations_;
+
+  fluid_grid_.build(f.position, kernel_.support(), box_);
+  sph::build_neighbour_list(fluid_pairs_, f.position, f.position, fluid_grid_, kernel_, box_,
+                            true);
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+    BoundaryBody<D>& wall = *boundaries_[b];
+    if (wall.moving || !boundary_grid_built_[b]) {
+      boundary_grids_[b].build(wall.position, kernel_.support(), box_);
+      boundary_grid_built_[b] = true;
+    }
+    sph::build_neighbour_list(boundary_pairs_[b], f.position, wall.position, boundary_grids_[b],
+                              kernel_, box_, false);
+  }
+}
+
+template <int D>
+void FluidSystem<D>::density_summation() {
+  FluidBody<D>& f = *fluid_;
+  const double rho0 = f.eos.reference_density;
+  const double self = kernel_.value(0.0);
+  const double inv_sigma0 = 1.0 / lattice_number_density_;
+  parallel_particles(f.size(), [&](std::size_t i) {
+    // V0_j = m_j / rho_0: the reference volumes, so that an undisturbed lattice gives rho_0.
+    double sigma = f.mass[i] / rho0 * self;
+    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p)
+      sigma += f.mass[fluid_pairs_.index[p]] / rho0 * fluid_pairs_.kernel_value[p];
+    for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+      const auto& list = boundary_pairs_[b];
+      const auto& volume = boundaries_[b]->volume;
+      for (auto p = list.begin(i); p < list.end(i); ++p)
+        sigma += volume[list.index[p]] * list.kernel_value[p];
+    }
+    double rho = rho0 * sigma * inv_sigma0;
+    if (free_surface_density) rho = std::max(rho, rho0);
+    f.density[i] = rho;
+    f.volume[i] = f.mass[i] / rho;
+  });
+}
+
+template <int D>
+void FluidSystem<D>::reset_prior_acceleration() {
+  FluidBody<D>& f = *fluid_;
+  std::fill(f.prior_acceleration.begin(), f.prior_acceleration.end(), gravity);
+}
+
+template <int D>
+void FluidSystem<D>::pressure_relaxation(double dt) {
+  FluidBody<D>& f = *fluid_;
+  const double half = 0.5 * dt;
+  parallel_particles(f.size(), [&](std::size_t i) {
+    f.density[i] += f.density_rate[i] * half;
+    f.pressure[i] = f.eos.pressure(f.density[i]);
+    f.position[i] += f.velocity[i] * half;
+  });
+
+  parallel_particles(f.size(), [&](std::size_t i) {
+    const double rho_i = f.density[i];
+    const double p_i = f.pressure[i];
+    const Vec<D> v_i = f.velocity[i];
+    Vec<D> acc = Vec<D>::Zero();
+    // Eq. 3, momentum: dv_i/dt = -2 sum_j m_j P* / (rho_i rho_j) grad_i W_ij, and
+    // grad_i W_ij = -dW/dr e_ij with e_ij from i to j.
+    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+      const std::uint32_t j = fluid_pairs_.index[p];
+      const Vec<D>& e = fluid_pairs_.direction[p];
+      const double p_star =
+          riemann_.interface_pressure({rho_i, v_i.dot(e), p_i},
+                                      {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      acc += (2.0 * f.mass[j] * p_star / (rho_i * f.density[j]) *
+              fluid_pairs_.kernel_derivative[p]) * e;
+    }
+    // Eq. 16 divided by m_i: the boundary particles' dummy states (Eqs. 18-19).
+    for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+      const BoundaryBody<D>& wall = *boundaries_[b];
+      const auto& list = boundary_pairs_[b];
+      for (auto p = list.begin(i); p < list.end(i); ++p) {
+        const std::uint32_t a = list.index[p];
+        const Vec<D>& e = list.direction[p];
+        const double p_d = dummy_pressure<D>(p_i, rho_i, list.distance[p], e, gravity,
+                                             wall.acceleration[a]);
+        const double rho_d = f.eos.density(p_d);
+        const Vec<D> v_d = dummy_velocity<D>(v_i, wall.velocity[a]);
+        const double p_star =
+            boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d, (v_i - v_d).dot(e));
+        acc += (2.0 * wall.volume[a] * p_star / rho_i * list.kernel_derivative[p]) * e;
+      }
+    }
+    const Vec<D> total = acc + f.prior_acceleration[i];
+    f.acceleration[i] = total;
+    f.velocity[i] += total * dt;
+  });
+}
+
+template <int D>
+void FluidSystem<D>::density_relaxation(double dt) {
+  FluidBody<D>& f = *fluid_;
+  const double half = 0.5 * dt;
+  parallel_particles(f.size(), [&](std::size_t i) { f.position[i] += f.velocity[i] * half; });
+
+  parallel_particles(f.size(), [&](std::size_t i) {
+    const double rho_i = f.density[i];
+    const double p_i = f.pressure[i];
+    const Vec<D> v_i = f.velocity[i];
+    double rate = 0.0;
+    // Eq. 3, continuity: d rho_i/dt = 2 rho_i sum_j (m_j/rho_j) (U* - v_i . e_ij) dW/dr.
+    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+      const std::uint32_t j = fluid_pairs_.index[p];
+      const Vec<D>& e = fluid_pairs_.direction[p];
+      const double u_i = v_i.dot(e);
+      const double u_star = riemann_.interface_velocity(
+          {rho_i, u_i, p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      rate += f.mass[j] / f.density[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
+    }
+    // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the
+    // boundary's own, U* = v_a . e.
+    for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+      const BoundaryBody<D>& wall = *boundaries_[b];
+      const auto& list = boundary_pairs_[b];
+      for (auto p = list.begin(i); p < list.end(i); ++p) {
+        const std::uint32_t a = list.index[p];
+        rate += wall.volume[a] * (wall.velocity[a] - v_i).dot(list.direction[p]) *
+                list.kernel_derivative[p];
+      }
+    }
+    rate *= 2.0 * rho_i;
+    f.density_rate[i] = rate;
+    f.density[i] += rate * half;
+  });
+}
+
+template <int D>
+double FluidSystem<D>::max_speed() const {
+  const FluidBody<D>& f = *fluid_;
+  const double max2 = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, f.size(), 4096), 0.0,
+      [&](const auto& range, double m) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+          m = std::max(m, f.velocity[i].squaredNorm());
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
+  return std::sqrt(max2);
+}
+
+template <int D>
+TimeStepLimit FluidSystem<D>::acoustic_time_step() const {
+  return {0.6 * kernel_.h() / (riemann_.sound_speed() + max_speed()), "acoustic"};
+}
+
+template <int D>
+TimeStepLimit FluidSystem<D>::advection_time_step() const {
+  const double h = kernel_.h();
+  const double speed = std::max(max_speed(), reference_speed_);
+  TimeStepLimit limit{0.25 * h / speed, "advective"};
+  const double nu = fluid_->dynamic_viscosity / fluid_->eos.reference_density;
+  if (nu > 0.0 && 0.25 * h * h / nu < limit.value) limit = {0.25 * h * h / nu, "viscous"};
+  return limit;
+}
+
+template <int D>
+void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
+  const FluidBody<D>& f = *fluid_;
+  std::size_t b = 0;
+  while (b < boundaries_.size() && boundaries_[b].get() != &wall) ++b;
+  if (b == boundaries_.size()) throw std::logic_error("boundary not part of this fluid system");
+
+  // Reverse list: for each boundary particle, its fluid neighbours, so that every force is
+  // summed by one thread in a fixed order (deterministic, no atomics).
+  sph::NeighbourList<D> reverse;
+  sph::build_neighbour_list(reverse, wall.position, f.position, fluid_grid_, kernel_, box_, false);
+  const double h = kernel_.h();
+  const double eta = f.dynamic_viscosity;
+  parallel_particles(wall.size(), [&](std::size_t a) {
+    Vec<D> force = Vec<D>::Zero();
+    double weighted_pressure = 0.0;
+    double weight = 0.0;
+    for (auto p = reverse.begin(a); p < reverse.end(a); ++p) {
+      const std::uint32_t i = reverse.index[p];
+      const Vec<D> e_ia = -reverse.direction[p];  // from fluid particle i to boundary particle a
+      const double rho_i = f.density[i];
+      const double p_i = f.pressure[i];
+      const double p_d = dummy_pressure<D>(p_i, rho_i, reverse.distance[p], e_ia, gravity,
+                                           wall.acceleration[a]);
+      const double rho_d = f.eos.density(p_d);
+      const Vec<D> v_d = dummy_velocity<D>(f.velocity[i], wall.velocity[a]);
+      const double p_star = boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d,
+                                                        (f.velocity[i] - v_d).dot(e_ia));
+      const double volumes = wall.volume[a] * f.volume[i];
+      // Eq. 20: the reaction of Eq. 16, pushing a away from i.
+      force -= (2.0 * volumes * p_star * reverse.kernel_derivative[p]) * e_ia;
+      // Eq. 21 with v_a^d the mirror of v_i about v_a: v_a^d - v_i = 2 (v_a - v_i).
+      if (eta > 0.0) {
+        force += volumes * viscous_pair_term<D>(eta, Vec<D>(v_d - f.velocity[i]),
+                                                reverse.distance[p], h,
+                                                reverse.kernel_derivative[p]);
+      }
+      weighted_pressure += p_d * reverse.kernel_value[p];
+      weight += reverse.kernel_value[p];
+    }
+    wall.force[a] = force;
+    wall.pressure[a] = weight > 0.0 ? weighted_pressure / weight : 0.0;
+  });
+}
+
+template <int D>
+std::size_t FluidSystem<D>::pair_count() const {
+  std::size_t n = fluid_pairs_.pairs();
+  for (const auto& list : boundary_pairs_) n += list.pairs();
+  return n;
+}
+
+template <int D>
+std::size_t FluidSystem<D>::bytes() const {
+  std::size_t n = fluid_->particles.bytes() + fluid_pairs_.bytes();
+  for (const auto& w : boundaries_) n += w->particles.bytes();
+  for (const auto& list : boundary_pairs_) n += list.bytes();
+  return n;
+}
+
+template class FluidSystem<2>;
+template class FluidSystem<3>;
+template double lattice_number_density<2>(const sph::Kernel<2>&, double);
+template double lattice_number_density<3>(const sph::Kernel<3>&, double);
+
+}  // namespace fluid

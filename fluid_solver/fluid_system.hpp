@@ -1,0 +1,104 @@
+// The WCSPH fluid with its boundaries: the stages of one dual-criteria time step
+// (Zhang et al. 2017a; seed paper Eqs. 2-4, 16-19). The time loop in fluid_run.cpp calls them in
+// the order of the paper's flow chart.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fluid_solver/fluid_body.hpp"
+#include "fluid_solver/riemann_solver.hpp"
+#include "sph/cell_grid.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/periodic_box.hpp"
+
+namespace fluid {
+
+struct TimeStepLimit {
+  double value;
+  std::string criterion;  // "acoustic", "advective", "viscous", ...
+};
+
+template <int D>
+class FluidSystem {
+ public:
+  FluidSystem(std::unique_ptr<FluidBody<D>> fluid, double particle_spacing,
+              sph::Kernel<D> kernel, double reference_speed, sph::PeriodicBox<D> box);
+
+  FluidBody<D>& fluid() { return *fluid_; }
+  const FluidBody<D>& fluid() const { return *fluid_; }
+  std::vector<std::unique_ptr<BoundaryBody<D>>>& boundaries() { return boundaries_; }
+  BoundaryBody<D>& add_boundary(std::unique_ptr<BoundaryBody<D>> body);
+
+  const sph::Kernel<D>& kernel() const { return kernel_; }
+  double particle_spacing() const { return dx_; }
+  const sph::PeriodicBox<D>& periodic_box() const { return box_; }
+  const LowDissipationRiemannSolver& riemann() const { return riemann_; }
+
+  // Settings that effects switch on.
+  Vec<D> gravity = Vec<D>::Zero();
+  bool free_surface_density = false;  // density re-initialisation with free-surface correction
+
+  // --- advection step -------------------------------------------------------------------
+  // Re-bins particles and rebuilds all pair lists with their kernel values. Every
+  // `sort_interval` calls the fluid particles are also reordered by cell for memory locality.
+  void update_configuration();
+  // rho_i = rho_0 sum_j V0_j W_ij / sigma_0 over fluid and boundary neighbours; with the
+  // free-surface correction rho_i = max(rho_i, rho_0) (particles near the surface lack
+  // neighbours, not mass). Refreshes volumes m/rho.
+  void density_summation();
+  // Resets the prior acceleration to gravity; effects add to it afterwards.
+  void reset_prior_acceleration();
+
+  // --- acoustic step --------------------------------------------------------------------
+  // First half: rho += drho/dt dt/2, p = EoS(rho), x += v dt/2, then the momentum equation
+  // (Eq. 3 second line with Eq. 4's P*, boundaries by Eqs. 16, 18, 19), v += a dt.
+  void pressure_relaxation(double dt);
+  // Second half: x += v dt/2, the continuity equation (Eq. 3 first line with Eq. 4's U*),
+  // rho += drho/dt dt/2.
+  void density_relaxation(double dt);
+
+  // --- time step criteria (seed Eq. 22, fluid half) --------------------------------------
+  TimeStepLimit acoustic_time_step() const;   // 0.6 h / (c + |v|max)
+  TimeStepLimit advection_time_step() const;  // 0.25 min(h / max(|v|max, U_ref), h^2 / nu)
+  double max_speed() const;
+
+  // --- loads on boundaries (Eqs. 20-21) ---------------------------------------------------
+  // Fills boundary.force with the fluid's pressure and viscous force on each particle, and
+  // boundary.pressure with the kernel average of the dummy pressures.
+  void compute_boundary_loads(BoundaryBody<D>& boundary);
+
+  const sph::NeighbourList<D>& fluid_pairs() const { return fluid_pairs_; }
+  const sph::NeighbourList<D>& boundary_pairs(std::size_t b) const { return boundary_pairs_[b]; }
+  std::size_t pair_count() const;
+  std::size_t bytes() const;
+
+  int sort_interval = 100;
+
+ private:
+  void sort_fluid_by_cell();
+
+  std::unique_ptr<FluidBody<D>> fluid_;
+  std::vector<std::unique_ptr<BoundaryBody<D>>> boundaries_;
+  double dx_;
+  sph::Kernel<D> kernel_;
+  double reference_speed_;
+  sph::PeriodicBox<D> box_;
+  LowDissipationRiemannSolver riemann_;
+  double lattice_number_density_;  // sigma_0 = sum_j V0 W_ij on a full lattice
+
+  sph::CellGrid<D> fluid_grid_;
+  std::vector<sph::CellGrid<D>> boundary_grids_;
+  std::vector<bool> boundary_grid_built_;
+  sph::NeighbourList<D> fluid_pairs_;
+  std::vector<sph::NeighbourList<D>> boundary_pairs_;  // fluid targets, boundary sources
+  int configurations_ = 0;
+};
+
+// sigma_0 = V0 sum_j W(|x_j - x_i|) over a regular lattice of spacing dx, self included.
+template <int D>
+double lattice_number_density(const sph::Kernel<D>& kernel, double dx);
+
+}  // namespace fluid

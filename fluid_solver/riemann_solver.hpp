@@ -1,0 +1,50 @@
+// Inter-particle acoustic Riemann solver with the low-dissipation limiter of Zhang, Hu & Adams
+// (2017a), seed paper Eq. 4.
+//
+// Left state is particle i, right state is particle j, and velocities are projected on the unit
+// vector e_ij pointing from i to j, so U_L - U_R > 0 means the pair is approaching.
+#pragma once
+
+#include <algorithm>
+
+namespace fluid {
+
+struct RiemannState {
+  double density;
+  double velocity;  // v . e_ij
+  double pressure;
+};
+
+class LowDissipationRiemannSolver {
+ public:
+  explicit LowDissipationRiemannSolver(double sound_speed) : c_(sound_speed), inv_c_(1.0 / sound_speed) {}
+
+  // Limiter beta = min(3 max(U_L - U_R, 0) / c, 1): no dissipation in expansion, full acoustic
+  // dissipation only for strong compression (Zhang et al. 2017a, Eq. 20 there).
+  double limiter(double velocity_jump) const {
+    return std::min(3.0 * std::max(velocity_jump, 0.0) * inv_c_, 1.0);
+  }
+
+  // Eq. 4, second line, with the limiter on the dissipative term:
+  // P* = (P_L + P_R)/2 + 1/2 beta rho_bar c (U_L - U_R).
+  double interface_pressure(const RiemannState& left, const RiemannState& right) const {
+    const double jump = left.velocity - right.velocity;
+    const double rho_bar = 0.5 * (left.density + right.density);
+    return 0.5 * (left.pressure + right.pressure) + 0.5 * limiter(jump) * rho_bar * c_ * jump;
+  }
+
+  // Eq. 4, first line: U* = (U_L + U_R)/2 + 1/2 (P_L - P_R) / (rho_bar c).
+  double interface_velocity(const RiemannState& left, const RiemannState& right) const {
+    const double rho_bar = 0.5 * (left.density + right.density);
+    return 0.5 * (left.velocity + right.velocity) +
+           0.5 * (left.pressure - right.pressure) / (rho_bar * c_);
+  }
+
+  double sound_speed() const { return c_; }
+
+ private:
+  double c_;
+  double inv_c_;
+};
+
+}  // namespace fluid
