@@ -1,0 +1,69 @@
+#include "solid_solver/fracture_chains.hpp"
+
+#include <algorithm>
+
+#include "solid_solver/parallel_for.hpp"
+
+namespace solid {
+
+double particle_damage(double effective_plastic_strain, const FractureParameters& p) {
+  if (effective_plastic_strain >= p.max_plastic_strain) return 1.0;
+  if (p.damage_onset_strain >= p.max_plastic_strain) return 0.0;
+  if (effective_plastic_strain <= p.damage_onset_strain) return 0.0;
+  return (effective_plastic_strain - p.damage_onset_strain) /
+         (p.max_plastic_strain - p.damage_onset_strain);
+}
+
+template <int D>
+std::vector<std::uint32_t> FractureChains<D>::update(
+    const std::vector<double>& effective_plastic_strain, std::vector<double>& damage) {
+  const std::size_t n = neighbours_->particle_count();
+  for_each_particle(n, [&](std::size_t i) {
+    damage[i] = std::max(damage[i], particle_damage(effective_plastic_strain[i], parameters_));
+  });
+  std::vector<char> changed(n, 0);
+  for_each_particle(n, [&](std::size_t i) {
+    for (std::size_t k = neighbours_->offsets[i]; k < neighbours_->offsets[i + 1]; ++k) {
+      const double f = 1.0 - chain_damage(damage[i], damage[neighbours_->neighbour[k]]);
+      if (f < factor_[k]) {
+        factor_[k] = f;  // chains only ever weaken
+        changed[i] = 1;
+      }
+    }
+  });
+  std::vector<std::uint32_t> list;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (changed[i]) list.push_back(i);
+  return list;
+}
+
+template <int D>
+void FractureChains<D>::break_chain(std::uint32_t i, std::uint32_t j) {
+  const auto ij = neighbours_->find(i, j);
+  const auto ji = neighbours_->find(j, i);
+  if (ij >= 0) factor_[ij] = 0.0;
+  if (ji >= 0) factor_[ji] = 0.0;
+}
+
+template <int D>
+ChainCounts FractureChains<D>::counts() const {
+  ChainCounts counts;
+  const std::size_t n = neighbours_->particle_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = neighbours_->offsets[i]; k < neighbours_->offsets[i + 1]; ++k) {
+      if (neighbours_->neighbour[k] < i) continue;
+      if (factor_[k] >= 1.0)
+        ++counts.intact;
+      else if (factor_[k] > 0.0)
+        ++counts.damaged;
+      else
+        ++counts.broken;
+    }
+  }
+  return counts;
+}
+
+template class FractureChains<2>;
+template class FractureChains<3>;
+
+}  // namespace solid

@@ -1,0 +1,72 @@
+// Fracture by virtual chains (Eqs. 23-24, after Islam & Peng 2019).
+//
+// Every reference pair carries a chain factor f_ij in [0, 1] that scales its contribution to
+// F (Eq. 13), B0 (Eq. 9) and the momentum sum (Eq. 24). Particle damage D follows from the
+// effective plastic strain (Eq. 23); a chain takes the damage of its more damaged end,
+// D_ij = max(D_i, D_j), and f_ij = 1 - D_ij can only decrease: chains never heal.
+//
+// Why max and not the mean of D_i and D_j: with the binary damage of Eq. 23 the mean leaves
+// every chain from an intact particle to a damaged one at f = 1/2, so a band of damaged
+// particles would keep both sides joined forever. With max, a band two particles wide cuts all
+// chains across it (the kernel support is 2.6 dx), and the body separates.
+//
+// Why B0 is re-evaluated for particles whose chains change (the paper computes it once):
+// Eq. 13 with some pairs removed but the old B0 no longer reproduces a rigid motion, so a
+// particle beside a crack would feel stress from a mere rotation of its fragment. Re-evaluating
+// B0 with the chain weights keeps first-order consistency on crack faces.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solid_solver/reference_neighbours.hpp"
+
+namespace solid {
+
+struct FractureParameters {
+  double max_plastic_strain = 0.0;  // (eps_pl)_max of Eq. 23
+  // Optional ramp: D grows linearly from 0 at this strain to 1 at max_plastic_strain. Equal
+  // to max_plastic_strain by default, which is exactly the step function of Eq. 23.
+  double damage_onset_strain = 0.0;
+};
+
+// Eq. 23: D = 1 if eps_pl >= (eps_pl)_max, else 0 (or the linear ramp described above).
+double particle_damage(double effective_plastic_strain, const FractureParameters& parameters);
+
+// Chain damage from its two particles' damage (see the header comment for the choice of max).
+inline double chain_damage(double damage_i, double damage_j) {
+  return damage_i > damage_j ? damage_i : damage_j;
+}
+
+struct ChainCounts {
+  std::size_t intact = 0;   // f = 1
+  std::size_t damaged = 0;  // 0 < f < 1
+  std::size_t broken = 0;   // f = 0
+};
+
+template <int D>
+class FractureChains {
+ public:
+  FractureChains(const ReferenceNeighbours<D>& neighbours, const FractureParameters& parameters)
+      : neighbours_(&neighbours), parameters_(parameters), factor_(neighbours.entry_count(), 1.0) {}
+
+  // Raises particle damage from the current plastic strain (damage never decreases) and lowers
+  // chain factors accordingly. Returns the particles whose chains changed (their B0 must be
+  // re-evaluated).
+  std::vector<std::uint32_t> update(const std::vector<double>& effective_plastic_strain,
+                                    std::vector<double>& damage);
+
+  // Breaks the chain i-j outright (both directions); used by tests and for pre-cracks.
+  void break_chain(std::uint32_t i, std::uint32_t j);
+
+  const std::vector<double>& factors() const { return factor_; }
+  const FractureParameters& parameters() const { return parameters_; }
+  ChainCounts counts() const;  // each pair once
+
+ private:
+  const ReferenceNeighbours<D>* neighbours_;
+  FractureParameters parameters_;
+  std::vector<double> factor_;  // f_ij per neighbour-list entry
+};
+
+}  // namespace solid

@@ -1,0 +1,29 @@
+#include "solid_solver/solid_time_step.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace solid {
+
+SolidTimeStep solid_time_step(double h, double wave_speed, double max_speed,
+                              double max_acceleration, double kinematic_viscosity) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  SolidTimeStep result;
+  result.acoustic = 0.6 * h / (wave_speed + max_speed);
+  result.body_force = max_acceleration > 0.0 ? 0.6 * std::sqrt(h / max_acceleration) : infinity;
+  // Explicit diffusion limit for the Kelvin-Voigt term, as for a fluid's viscosity.
+  result.damping = kinematic_viscosity > 0.0 ? 0.25 * h * h / kinematic_viscosity : infinity;
+  result.step = result.acoustic;
+  result.criterion = "acoustic";
+  if (result.body_force < result.step) {
+    result.step = result.body_force;
+    result.criterion = "body_force";
+  }
+  if (result.damping < result.step) {
+    result.step = result.damping;
+    result.criterion = "damping";
+  }
+  return result;
+}
+
+}  // namespace solid
