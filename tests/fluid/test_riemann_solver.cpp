@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include "fluid_solver/boundary_interaction.hpp"
+#include "fluid_solver/riemann_solver.hpp"
+
+namespace {
+
+using fluid::LowDissipationRiemannSolver;
+using fluid::RiemannState;
+
+TEST(RiemannSolver, EqualStatesGiveThoseStates) {
+  const LowDissipationRiemannSolver solver(30.0);
+  const RiemannState s{1000.0, 0.7, 1234.0};
+  EXPECT_DOUBLE_EQ(solver.interface_pressure(s, s), 1234.0);
+  EXPECT_DOUBLE_EQ(solver.interface_velocity(s, s), 0.7);
+}
+
+TEST(RiemannSolver, SwappingSidesMirrorsTheSolution) {
+  // Swapping L and R reverses the direction e_ij, so velocities change sign: P* is unchanged
+  // and U* flips sign. This is what makes the pair force antisymmetric (momentum conserved).
+  const LowDissipationRiemannSolver solver(25.0);
+  const RiemannState left{1002.0, 0.4, 800.0};
+  const RiemannState right{998.0, -0.3, -200.0};
+  const RiemannState left_seen_from_right{left.density, -left.velocity, left.pressure};
+  const RiemannState right_seen_from_left{right.density, -right.velocity, right.pressure};
+  EXPECT_DOUBLE_EQ(solver.interface_pressure(left, right),
+                   solver.interface_pressure(right_seen_from_left, left_seen_from_right));
+  EXPECT_DOUBLE_EQ(solver.interface_velocity(left, right),
+                   -solver.interface_velocity(right_seen_from_left, left_seen_from_right));
+}
+
+TEST(RiemannSolver, NoDissipationInExpansion) {
+  const LowDissipationRiemannSolver solver(20.0);
+  // U_L < U_R: particles separate, the limiter is zero and P* is the plain average.
+  const RiemannState left{1000.0, -0.5, 100.0};
+  const RiemannState right{1000.0, 0.5, 300.0};
+  EXPECT_DOUBLE_EQ(solver.limiter(left.velocity - right.velocity), 0.0);
+  EXPECT_DOUBLE_EQ(solver.interface_pressure(left, right), 200.0);
+}
+
+TEST(RiemannSolver, LimiterGrowsWithCompressionAndSaturates) {
+  const LowDissipationRiemannSolver solver(20.0);
+  // beta = min(3 dU / c, 1): 3 * 2 / 20 = 0.3 by hand.
+  EXPECT_DOUBLE_EQ(solver.limiter(2.0), 0.3);
+  EXPECT_DOUBLE_EQ(solver.limiter(20.0 / 3.0), 1.0);
+  EXPECT_DOUBLE_EQ(solver.limiter(50.0), 1.0);
+  // P* = 0 + 0.5 * 0.3 * 1000 * 20 * 2 = 6000 Pa.
+  EXPECT_DOUBLE_EQ(solver.interface_pressure({1000.0, 1.0, 0.0}, {1000.0, -1.0, 0.0}), 6000.0);
+}
+
+TEST(RiemannSolver, InterfaceVelocityCarriesThePressureJump) {
+  const LowDissipationRiemannSolver solver(10.0);
+  // U* = 0 + 0.5 * (2000 - 0) / (1000 * 10) = 0.1 m/s towards the low-pressure side.
+  EXPECT_DOUBLE_EQ(solver.interface_velocity({1000.0, 0.0, 2000.0}, {1000.0, 0.0, 0.0}), 0.1);
+}
+
+TEST(BoundaryInteraction, DummyPressureIsHydrostaticAlongThePair) {
+  const Eigen::Vector2d g(0.0, -9.81);
+  const Eigen::Vector2d still = Eigen::Vector2d::Zero();
+  // Wall particle 0.01 m straight below: p_d = p_i + rho g r (Eq. 18).
+  const Eigen::Vector2d down(0.0, -1.0);
+  EXPECT_NEAR(fluid::dummy_pressure<2>(500.0, 1000.0, 0.01, down, g, still), 500.0 + 98.1, 1e-9);
+  // Diagonal pair: the exact hydrostatic difference rho g . (r_a - r_i).
+  const Eigen::Vector2d diagonal = Eigen::Vector2d(1.0, -1.0).normalized();
+  EXPECT_NEAR(fluid::dummy_pressure<2>(0.0, 1000.0, 0.02, diagonal, g, still),
+              1000.0 * 9.81 * 0.02 / std::sqrt(2.0), 1e-9);
+  // Wall above the fluid: no suction, the dummy takes the fluid's pressure.
+  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, -down, g, still), 300.0);
+  // A wall accelerating downwards at g is in free fall: no hydrostatic increment.
+  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, down, g, g), 300.0);
+}
+
+TEST(BoundaryInteraction, DummyVelocityAveragesToTheWallVelocity) {
+  const Eigen::Vector2d v_i(1.0, -2.0);
+  const Eigen::Vector2d v_wall(0.25, 0.5);
+  const Eigen::Vector2d v_d = fluid::dummy_velocity<2>(v_i, v_wall);
+  EXPECT_NEAR(((v_i + v_d) / 2.0 - v_wall).norm(), 0.0, 1e-15);
+}
+
+TEST(BoundaryInteraction, InterfacePressureWeightsByDensity) {
+  const LowDissipationRiemannSolver solver(20.0);
+  // (p_i rho_d + p_d rho_i) / (rho_i + rho_d) with no velocity jump, by hand:
+  // (100 * 1001 + 300 * 1000) / 2001.
+  EXPECT_NEAR(fluid::boundary_interface_pressure(solver, 100.0, 1000.0, 300.0, 1001.0, 0.0),
+              (100.0 * 1001.0 + 300.0 * 1000.0) / 2001.0, 1e-12);
+  // Approaching the wall adds the limited acoustic dissipation.
+  EXPECT_GT(fluid::boundary_interface_pressure(solver, 0.0, 1000.0, 0.0, 1000.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(fluid::boundary_interface_pressure(solver, 0.0, 1000.0, 0.0, 1000.0, -1.0),
+                   0.0);
+}
+
+}  // namespace
