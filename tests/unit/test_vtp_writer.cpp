@@ -157,12 +157,6 @@ TEST(VtpWriter, PolyDataRoundTripsExactly) {
     expect_document_holds(xml, d);
   }
 }
-
-// ParticleStorage::add_vector does not compile at the moment: Vec<D>::Zero() is an Eigen
-// expression, so add()'s template argument cannot be deduced (fix in particle_storage.hpp:
-// Vec<D>(Vec<D>::Zero()), same for Mat<D>). Without add_vector no storage can hold positions, so
-// the storage-level tests wait for that fix; they passed against a patched copy of the header.
-#ifdef FSI_PARTICLE_STORAGE_ADD_VECTOR_FIXED
 TEST(VtpWriter, TwoDimensionalStorage) {
   TempDir dir;
   sph::ParticleStorage<2> p("plate");
@@ -222,7 +216,6 @@ TEST(VtpWriter, EmptyStorageIsValid) {
   EXPECT_NE(xml.find("NumberOfPoints=\"0\""), std::string::npos);
   EXPECT_TRUE(decode<double>(xml, "Points").empty());
 }
-#endif
 
 TEST(VtpWriter, EmptyPolyDataIsValid) {
   const std::string xml = sph::vtp_document(sph::VtpPolyData{});

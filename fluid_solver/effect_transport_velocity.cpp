@@ -1,0 +1,73 @@
+// transport_velocity: {coefficient: 0.2} — transport-velocity (particle-shifting) correction
+// after Zhang, Hu & Adams (2017b): once per advection step each interior particle moves by
+//   dr_i = -coefficient h^2 sum_j V_j grad_i W_ij,
+// down the gradient of the particle number density, which keeps the distribution uniform and
+// removes the tensile clumping of long low-Reynolds runs. Particles whose kernel sum is below
+// 95 % of a full lattice's sit near a free surface and are left alone (shifting them would push
+// them out of the fluid).
+#include <tbb/parallel_for.h>
+
+#include "fluid_solver/fluid_effects_builtin.hpp"
+
+namespace fluid {
+
+namespace {
+template <int D>
+class TransportVelocityEffect : public FluidEffect<D> {
+ public:
+  explicit TransportVelocityEffect(double coefficient) : coefficient_(coefficient) {}
+  std::string name() const override { return "transport_velocity"; }
+  std::map<std::string, double> parameters() const override {
+    return {{"coefficient", coefficient_}};
+  }
+
+  void after_density_summation(FluidSystem<D>& system) override {
+    FluidBody<D>& f = system.fluid();
+    const auto& pairs = system.fluid_pairs();
+    const double h = system.kernel().h();
+    const double sigma0 = lattice_number_density(system.kernel(), system.particle_spacing());
+    const double rho0 = f.eos.reference_density;
+    shift_.resize(f.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 512), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        // grad_i W_ij = -dW/dr e_ij, so -sum V grad W = +sum V dW e.
+        Vec<D> sum = Vec<D>::Zero();
+        double sigma = f.mass[i] / rho0 * system.kernel().value(0.0);
+        for (auto p = pairs.begin(i); p < pairs.end(i); ++p) {
+          const double v0 = f.mass[pairs.index[p]] / rho0;
+          sum += v0 * pairs.kernel_derivative[p] * pairs.direction[p];
+          sigma += v0 * pairs.kernel_value[p];
+        }
+        for (std::size_t b = 0; b < system.boundaries().size(); ++b) {
+          const auto& list = system.boundary_pairs(b);
+          const auto& volume = system.boundaries()[b]->volume;
+          for (auto p = list.begin(i); p < list.end(i); ++p) {
+            sum += volume[list.index[p]] * list.kernel_derivative[p] * list.direction[p];
+            sigma += volume[list.index[p]] * list.kernel_value[p];
+          }
+        }
+        shift_[i] = sigma < 0.95 * sigma0 ? Vec<D>::Zero() : Vec<D>(coefficient_ * h * h * sum);
+      }
+    });
+    for (std::size_t i = 0; i < f.size(); ++i) f.position[i] += shift_[i];
+  }
+
+ private:
+  double coefficient_;
+  std::vector<Vec<D>> shift_;
+};
+}  // namespace
+
+template <int D>
+std::unique_ptr<FluidEffect<D>> make_transport_velocity_effect(const sph::SceneNode& params,
+                                                               FluidSystem<D>&) {
+  return std::make_unique<TransportVelocityEffect<D>>(
+      params.get_in_range_or("coefficient", 0.0, 1.0, 0.2));
+}
+
+template std::unique_ptr<FluidEffect<2>> make_transport_velocity_effect<2>(const sph::SceneNode&,
+                                                                           FluidSystem<2>&);
+template std::unique_ptr<FluidEffect<3>> make_transport_velocity_effect<3>(const sph::SceneNode&,
+                                                                           FluidSystem<3>&);
+
+}  // namespace fluid
