@@ -1,0 +1,135 @@
+#include "solid_solver/penalty_contact.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+namespace solid {
+
+namespace {
+
+template <int D>
+double contact_distance(const SolidBody<D>& a, const SolidBody<D>& b) {
+  return 0.5 * (a.spacing() + b.spacing());
+}
+
+template <int D>
+double contact_stiffness(const SolidBody<D>& a, const SolidBody<D>& b, double factor) {
+  const double modulus =
+      std::min(a.model().elastic().youngs_modulus, b.model().elastic().youngs_modulus);
+  return factor * modulus * std::pow(contact_distance(a, b), D - 2);
+}
+
+// Same body: a pair is in contact only if no chain joins it.
+template <int D>
+bool joined_by_chain(const SolidBody<D>& body, std::uint32_t i, std::uint32_t j) {
+  const auto k = body.neighbours().find(i, j);
+  if (k < 0) return false;
+  const auto* chains = body.fracture();
+  return !chains || chains->factors()[k] > 0.0;
+}
+
+}  // namespace
+
+template <int D>
+bool PenaltyContact<D>::needs_rebuild(std::vector<SolidBody<D>*>& bodies) const {
+  if (positions_at_rebuild_.size() != bodies.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b]->has_contact()) continue;
+    const auto& x = bodies[b]->position();
+    const auto& x_then = positions_at_rebuild_[b];
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if ((x[i] - x_then[i]).squaredNorm() > limit2) return true;
+  }
+  return false;
+}
+
+template <int D>
+void PenaltyContact<D>::rebuild(std::vector<SolidBody<D>*>& bodies) {
+  ++rebuilds_;
+  candidates_.clear();
+  positions_at_rebuild_.assign(bodies.size(), {});
+  double largest_distance = 0.0;
+  for (auto* body : bodies)
+    if (body->has_contact()) largest_distance = std::max(largest_distance, body->spacing());
+  skin_ = 0.5 * largest_distance;
+  const double cell = largest_distance + skin_;
+
+  // Bin all contact particles by their current position.
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>> cells;
+  auto cell_of = [&](const Vec<D>& x) {
+    std::array<std::int64_t, D> c{};
+    for (int d = 0; d < D; ++d) c[d] = static_cast<std::int64_t>(std::floor(x[d] / cell));
+    return c;
+  };
+  auto key_of = [](const std::array<std::int64_t, D>& c) {
+    std::uint64_t key = 0;
+    for (int d = 0; d < D; ++d)
+      key = key * 2097143ULL + static_cast<std::uint64_t>(c[d] + (1LL << 40));
+    return key;
+  };
+  for (std::uint32_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b]->has_contact()) continue;
+    positions_at_rebuild_[b] = bodies[b]->position();
+    const auto& x = bodies[b]->position();
+    for (std::uint32_t i = 0; i < x.size(); ++i) cells[key_of(cell_of(x[i]))].push_back({b, i});
+  }
+
+  for (std::uint32_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b]->has_contact()) continue;
+    const auto& x = bodies[b]->position();
+    for (std::uint32_t i = 0; i < x.size(); ++i) {
+      const auto c = cell_of(x[i]);
+      std::array<std::int64_t, D> probe{};
+      for (int s = 0; s < (D == 2 ? 9 : 27); ++s) {
+        int rest = s;
+        for (int d = 0; d < D; ++d) {
+          probe[d] = c[d] + rest % 3 - 1;
+          rest /= 3;
+        }
+        const auto it = cells.find(key_of(probe));
+        if (it == cells.end()) continue;
+        for (const auto& [ob, j] : it->second) {
+          // Each unordered pair once.
+          if (ob < b || (ob == b && j <= i)) continue;
+          const double reach = contact_distance(*bodies[b], *bodies[ob]) + skin_;
+          if ((bodies[ob]->position()[j] - x[i]).squaredNorm() > reach * reach) continue;
+          if (ob == b && joined_by_chain(*bodies[b], i, j)) continue;
+          candidates_.push_back({b, i, ob, j});
+        }
+      }
+    }
+  }
+}
+
+template <int D>
+void PenaltyContact<D>::compute(std::vector<SolidBody<D>*>& bodies, bool chains_changed) {
+  for (auto* body : bodies)
+    if (auto* force = body->contact_force())
+      std::fill(force->begin(), force->end(), Vec<D>::Zero());
+  if (chains_changed || needs_rebuild(bodies)) rebuild(bodies);
+
+  potential_energy_ = 0.0;
+  active_pairs_ = 0;
+  for (const auto& c : candidates_) {
+    SolidBody<D>& a = *bodies[c.body_a];
+    SolidBody<D>& b = *bodies[c.body_b];
+    const Vec<D> separation = b.position()[c.particle_b] - a.position()[c.particle_a];
+    const double r = separation.norm();
+    const double d0 = contact_distance(a, b);
+    if (r >= d0 || r == 0.0) continue;
+    const double k = contact_stiffness(a, b, parameters_.stiffness_factor);
+    const Vec<D> force_on_b = (k * (d0 - r) / r) * separation;
+    (*b.contact_force())[c.particle_b] += force_on_b;
+    (*a.contact_force())[c.particle_a] -= force_on_b;
+    potential_energy_ += 0.5 * k * (d0 - r) * (d0 - r);
+    ++active_pairs_;
+  }
+}
+
+template class PenaltyContact<2>;
+template class PenaltyContact<3>;
+
+}  // namespace solid

@@ -1,0 +1,56 @@
+// Contact between solid bodies and between fragments of one body: a linear penalty.
+//
+// Two particles closer than the contact distance d0 = dx repel each other with
+//   f = k (d0 - r) e,   k = stiffness_factor * min(E_a, E_b) * dx^(D-2)
+// (a spring whose stiffness is that of one lattice cell of the softer material, so the contact
+// is about as stiff as the bulk and the bulk's acoustic time step keeps it stable). It only
+// pushes, never pulls, and stores the energy k (d0 - r)^2 / 2, which the energy balance counts.
+//
+// Which pairs are in contact: particles of different contact-enabled bodies, and particles of
+// one body that are not joined by a chain (never were reference neighbours, or their chain is
+// broken). Fragments therefore interact through contact, never through broken chains.
+//
+// Candidate pairs are kept in a Verlet list with a skin of half a spacing, rebuilt when any
+// particle has moved more than half the skin or when chains have broken.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solid_solver/solid_body.hpp"
+
+namespace solid {
+
+struct ContactParameters {
+  double stiffness_factor = 1.0;
+};
+
+template <int D>
+class PenaltyContact {
+ public:
+  explicit PenaltyContact(ContactParameters parameters = {}) : parameters_(parameters) {}
+
+  // Fills contact_force of every contact-enabled body; `chains_changed` forces a list rebuild.
+  void compute(std::vector<SolidBody<D>*>& bodies, bool chains_changed);
+
+  double potential_energy() const { return potential_energy_; }
+  std::size_t active_pairs() const { return active_pairs_; }
+  std::size_t rebuilds() const { return rebuilds_; }
+
+ private:
+  struct Candidate {
+    std::uint32_t body_a, particle_a, body_b, particle_b;
+  };
+  void rebuild(std::vector<SolidBody<D>*>& bodies);
+  bool needs_rebuild(std::vector<SolidBody<D>*>& bodies) const;
+
+  ContactParameters parameters_;
+  std::vector<Candidate> candidates_;
+  std::vector<std::vector<Vec<D>>> positions_at_rebuild_;
+  double skin_ = 0.0;
+  double potential_energy_ = 0.0;
+  std::size_t active_pairs_ = 0;
+  std::size_t rebuilds_ = 0;
+};
+
+}  // namespace solid

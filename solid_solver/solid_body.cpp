@@ -1,0 +1,211 @@
+#include "solid_solver/solid_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "solid_solver/correction_matrix.hpp"
+#include "solid_solver/deformation_gradient.hpp"
+#include "solid_solver/momentum.hpp"
+#include "solid_solver/parallel_for.hpp"
+
+namespace solid {
+
+template <int D>
+SolidBody<D>::SolidBody(BodySetup<D> setup)
+    : name_(setup.name),
+      spacing_(setup.spacing),
+      density_(setup.density),
+      kernel_(setup.kernel, setup.smoothing_ratio * setup.spacing),
+      storage_(setup.name),
+      model_(std::move(setup.model)),
+      damping_(setup.damping),
+      gravity_(setup.gravity),
+      contact_(setup.contact),
+      constraints_(std::move(setup.constraints)) {
+  if (!model_) throw std::invalid_argument("body '" + name_ + "' has no constitutive model");
+  if (!(spacing_ > 0.0) || !(density_ > 0.0))
+    throw std::invalid_argument("body '" + name_ + "' needs positive spacing and density");
+  const std::size_t n = setup.positions.size();
+  storage_.resize(n);
+  position_ = &storage_.add_vector("position", false);
+  reference_position_ = &storage_.add_vector("reference_position", false);
+  displacement_ = &storage_.add_vector("displacement");
+  velocity_ = &storage_.add_vector("velocity");
+  acceleration_ = &storage_.add_vector("acceleration", false);
+  volume_ = &storage_.add_scalar("volume", false);
+  mass_ = &storage_.add_scalar("mass", false);
+  current_density_ = &storage_.add_scalar("density");
+  deformation_gradient_ = &storage_.add_matrix("deformation_gradient");
+  correction_ = &storage_.add_matrix("correction");
+  corrected_stress_ = &storage_.add_matrix("corrected_stress");
+  for (std::size_t i = 0; i < n; ++i) {
+    storage_.ids()[i] = i;
+    (*position_)[i] = setup.positions[i];
+    (*reference_position_)[i] = setup.positions[i];
+    // Lattice particles: each owns one cell of the lattice.
+    (*volume_)[i] = std::pow(spacing_, D);
+    (*mass_)[i] = density_ * (*volume_)[i];
+    (*current_density_)[i] = density_;
+    (*deformation_gradient_)[i] = Mat<D>::Identity();
+  }
+  model_->allocate_state(storage_);
+  wave_speed_ = model_->elastic().longitudinal_wave_speed(density_);
+
+  neighbours_ = build_reference_neighbours<D>(*reference_position_, kernel_);
+  if (setup.fracture) {
+    if (!model_->effective_plastic_strain())
+      throw std::invalid_argument("body '" + name_ + "': fracture needs a plastic model (model '" +
+                                  model_->name() + "' has no plastic strain)");
+    fracture_ = std::make_unique<FractureChains<D>>(neighbours_, *setup.fracture);
+    damage_ = &storage_.add_scalar("damage");
+  }
+  if (damping_) {
+    damping_viscosity_ = damping_->coefficient * density_ * wave_speed_ * kernel_.h();
+    damping_power_.assign(n, 0.0);
+  }
+  if (contact_) contact_force_ = &storage_.add_vector("contact_force", false);
+
+  constrained_.assign(n, 0);
+  for (const auto& constraint : constraints_)
+    for (auto p : constraint.particles) constrained_[p] = 1;
+
+  // Eq. 9, once, in the reference configuration.
+  with_chain_weight([&](const auto& weight) {
+    compute_correction_matrices<D>(neighbours_, *volume_, weight, *correction_);
+  });
+  apply_constraints();
+}
+
+template <int D>
+void SolidBody<D>::apply_constraints() {
+  auto& v = *velocity_;
+  for (const auto& constraint : constraints_)
+    for (auto p : constraint.particles) v[p] = constraint.velocity;
+}
+
+template <int D>
+void SolidBody<D>::kick(double half_step) {
+  auto& v = *velocity_;
+  const auto& a = *acceleration_;
+  for_each_particle(size(), [&](std::size_t i) { v[i] += half_step * a[i]; });
+  apply_constraints();
+}
+
+template <int D>
+void SolidBody<D>::drift(double step) {
+  auto& x = *position_;
+  auto& s = *displacement_;
+  const auto& x0 = *reference_position_;
+  const auto& v = *velocity_;
+  for_each_particle(size(), [&](std::size_t i) {
+    x[i] += step * v[i];
+    s[i] = x[i] - x0[i];  // Eq. 5
+  });
+}
+
+template <int D>
+void SolidBody<D>::compute_stress(double step) {
+  with_chain_weight([&](const auto& weight) {
+    const auto& V = *volume_;
+    for_each_particle(size(), [&](std::size_t i) {
+      const Mat<D>& B = (*correction_)[i];
+      const Mat<D> F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_, B, weight);
+      (*deformation_gradient_)[i] = F;
+      Mat<D> P = model_->first_piola_stress(i, F);
+      if (damping_) {
+        const Mat<D> rate = deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
+        const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate);
+        P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
+        damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
+      }
+      (*corrected_stress_)[i] = P * B;
+      (*current_density_)[i] = density_ / F.determinant();  // Eq. 11, first line
+    });
+  });
+  if (damping_) {
+    double power = 0.0;
+    for (std::size_t i = 0; i < size(); ++i) power += (*volume_)[i] * damping_power_[i];
+    damping_work_ += power * step;
+  }
+}
+
+template <int D>
+bool SolidBody<D>::update_fracture() {
+  if (!fracture_) return false;
+  const auto changed = fracture_->update(*model_->effective_plastic_strain(), *damage_);
+  if (changed.empty()) return false;
+  const auto& V = *volume_;
+  const ChainFactors weight{fracture_->factors().data()};
+  for (auto i : changed) {
+    const double before = model_->stored_energy_density(i, (*deformation_gradient_)[i]);
+    (*correction_)[i] = correction_matrix<D>(i, neighbours_, V, weight);
+    const Mat<D> F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_,
+                                                    (*correction_)[i], weight);
+    const double after = model_->stored_energy_density(i, F);
+    fracture_release_ += V[i] * (before - after);
+  }
+  return true;
+}
+
+template <int D>
+void SolidBody<D>::compute_acceleration() {
+  with_chain_weight([&](const auto& weight) {
+    const Vec<D> body_force = gravity_ ? *gravity_ : Vec<D>::Zero();
+    for_each_particle(size(), [&](std::size_t i) {
+      if (constrained_[i]) {
+        (*acceleration_)[i].setZero();
+        return;
+      }
+      Vec<D> a =
+          internal_acceleration<D>(i, neighbours_, *volume_, *mass_, *corrected_stress_, weight) +
+          body_force;
+      if (contact_force_) a += (*contact_force_)[i] / (*mass_)[i];
+      (*acceleration_)[i] = a;
+    });
+  });
+}
+
+template <int D>
+double SolidBody<D>::max_speed() const {
+  double v2 = 0.0;
+  for (const auto& v : *velocity_) v2 = std::max(v2, v.squaredNorm());
+  return std::sqrt(v2);
+}
+
+template <int D>
+SolidTimeStep SolidBody<D>::time_step() const {
+  double a2 = 0.0;
+  for (const auto& a : *acceleration_) a2 = std::max(a2, a.squaredNorm());
+  return solid_time_step(kernel_.h(), wave_speed_, max_speed(), std::sqrt(a2),
+                         damping_viscosity_ / density_);
+}
+
+template <int D>
+BodyEnergy SolidBody<D>::energy() const {
+  BodyEnergy e;
+  const auto& V = *volume_;
+  const auto& m = *mass_;
+  for (std::size_t i = 0; i < size(); ++i) {
+    e.kinetic += 0.5 * m[i] * (*velocity_)[i].squaredNorm();
+    e.stored += V[i] * model_->stored_energy_density(i, (*deformation_gradient_)[i]);
+    if (gravity_) e.gravity_potential -= m[i] * gravity_->dot((*position_)[i]);
+  }
+  if (const auto* work = model_->plastic_work_density())
+    for (std::size_t i = 0; i < size(); ++i) e.plastic_work += V[i] * (*work)[i];
+  e.damping_work = damping_work_;
+  e.fracture_release = fracture_release_;
+  return e;
+}
+
+template <int D>
+bool SolidBody<D>::all_finite() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!(*position_)[i].allFinite() || !(*velocity_)[i].allFinite()) return false;
+  return true;
+}
+
+template class SolidBody<2>;
+template class SolidBody<3>;
+
+}  // namespace solid

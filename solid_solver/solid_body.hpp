@@ -1,0 +1,143 @@
+// One TLSPH body: its particles, reference pairs, constitutive model and the effects it names,
+// and the stages of one time step in the order of the paper's flow chart.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solid_solver/chain_weight.hpp"
+#include "solid_solver/constitutive_model.hpp"
+#include "solid_solver/fracture_chains.hpp"
+#include "solid_solver/numerical_damping.hpp"
+#include "solid_solver/reference_neighbours.hpp"
+#include "solid_solver/solid_time_step.hpp"
+#include "solid_solver/velocity_constraint.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particle_storage.hpp"
+
+namespace solid {
+
+// Everything a body is built from; the scene loader and the tests fill it.
+template <int D>
+struct BodySetup {
+  std::string name = "body";
+  std::vector<Vec<D>> positions;  // reference configuration R [m]
+  double spacing = 0.0;           // dx [m]
+  double density = 0.0;           // rho0 [kg/m^3]
+  sph::KernelType kernel = sph::KernelType::WendlandC2;
+  double smoothing_ratio = 1.3;  // h / dx
+  std::unique_ptr<ConstitutiveModel<D>> model;
+  std::optional<FractureParameters> fracture;
+  std::optional<DampingParameters> damping;
+  std::optional<Vec<D>> gravity;
+  bool contact = false;
+  std::vector<VelocityConstraint<D>> constraints;
+};
+
+// Energy bookkeeping of one body [J, or J/m in 2D].
+struct BodyEnergy {
+  double kinetic = 0.0;
+  double stored = 0.0;  // elastic energy sum_i V_i psi(F_i)
+  double gravity_potential = 0.0;
+  double plastic_work = 0.0;      // dissipated by plasticity since the start
+  double damping_work = 0.0;      // dissipated by the numerical damping since the start
+  double fracture_release = 0.0;  // stored energy lost when chains broke
+};
+
+template <int D>
+class SolidBody {
+ public:
+  explicit SolidBody(BodySetup<D> setup);
+
+  const std::string& name() const { return name_; }
+  std::size_t size() const { return storage_.size(); }
+  sph::ParticleStorage<D>& storage() { return storage_; }
+  const sph::ParticleStorage<D>& storage() const { return storage_; }
+  const ReferenceNeighbours<D>& neighbours() const { return neighbours_; }
+  const ConstitutiveModel<D>& model() const { return *model_; }
+  const FractureChains<D>* fracture() const { return fracture_.get(); }
+  FractureChains<D>* fracture() { return fracture_.get(); }
+  const std::vector<VelocityConstraint<D>>& constraints() const { return constraints_; }
+  bool has_contact() const { return contact_; }
+  double spacing() const { return spacing_; }
+  double smoothing_length() const { return kernel_.h(); }
+  double density() const { return density_; }
+  double wave_speed() const { return wave_speed_; }
+
+  std::vector<Vec<D>>& position() { return *position_; }
+  const std::vector<Vec<D>>& position() const { return *position_; }
+  const std::vector<Vec<D>>& reference_position() const { return *reference_position_; }
+  std::vector<Vec<D>>& velocity() { return *velocity_; }
+  const std::vector<Vec<D>>& velocity() const { return *velocity_; }
+  const std::vector<Vec<D>>& acceleration() const { return *acceleration_; }
+  const std::vector<double>& volume() const { return *volume_; }
+  const std::vector<double>& mass() const { return *mass_; }
+  const std::vector<Mat<D>>& deformation_gradient() const { return *deformation_gradient_; }
+  const std::vector<Mat<D>>& correction() const { return *correction_; }
+  // Force from contact on each particle, or nullptr when contact is off [N, N/m in 2D].
+  std::vector<Vec<D>>* contact_force() { return contact_force_; }
+  const std::vector<Vec<D>>* contact_force() const { return contact_force_; }
+
+  // --- stages of a step (velocity Verlet: kick, drift, forces, kick) ---
+  void kick(double half_step);  // v += dt/2 a, then the velocity constraints
+  void drift(double step);      // r += dt v
+  // F (Eq. 13), stress from the model (+ damping), P B0 and density rho0 / J.
+  void compute_stress(double step);
+  // Eq. 23 damage and chain update; re-evaluates B0 where chains changed. Returns true if
+  // any chain changed (contact candidates must then be refreshed).
+  bool update_fracture();
+  // Eqs. 11-12 / 24 plus gravity and contact forces.
+  void compute_acceleration();
+
+  SolidTimeStep time_step() const;
+  BodyEnergy energy() const;
+  double max_speed() const;
+  bool all_finite() const;
+
+ private:
+  template <class Fn>
+  void with_chain_weight(const Fn& fn) const {
+    if (fracture_)
+      fn(ChainFactors{fracture_->factors().data()});
+    else
+      fn(FullChains{});
+  }
+  void apply_constraints();
+
+  std::string name_;
+  double spacing_;
+  double density_;
+  sph::Kernel<D> kernel_;
+  sph::ParticleStorage<D> storage_;
+  std::unique_ptr<ConstitutiveModel<D>> model_;
+  ReferenceNeighbours<D> neighbours_;
+  std::unique_ptr<FractureChains<D>> fracture_;
+  std::optional<DampingParameters> damping_;
+  double damping_viscosity_ = 0.0;  // eta [Pa s]
+  std::optional<Vec<D>> gravity_;
+  bool contact_;
+  std::vector<VelocityConstraint<D>> constraints_;
+  std::vector<char> constrained_;
+  double wave_speed_;
+
+  std::vector<Vec<D>>* position_;
+  std::vector<Vec<D>>* reference_position_;
+  std::vector<Vec<D>>* displacement_;
+  std::vector<Vec<D>>* velocity_;
+  std::vector<Vec<D>>* acceleration_;
+  std::vector<double>* volume_;
+  std::vector<double>* mass_;
+  std::vector<double>* current_density_;
+  std::vector<Mat<D>>* deformation_gradient_;
+  std::vector<Mat<D>>* correction_;
+  std::vector<Mat<D>>* corrected_stress_;  // P_i B0_i
+  std::vector<double>* damage_ = nullptr;
+  std::vector<Vec<D>>* contact_force_ = nullptr;
+  std::vector<double> damping_power_;  // per unit reference volume, this step [W/m^3]
+  double damping_work_ = 0.0;
+  double fracture_release_ = 0.0;
+};
+
+}  // namespace solid

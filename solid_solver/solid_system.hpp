@@ -1,0 +1,65 @@
+// All solid bodies of a scene and the time loop that advances them together.
+//
+// One step (velocity Verlet, which conserves the energy of Eqs. 11-13 to second order):
+//   1. kick      v += dt/2 a               (then velocity constraints)
+//   2. drift     r += dt v
+//   3. contact   penalty forces between bodies and fragments
+//   4. stress    F by Eq. 13, P from the model (+ damping), P B0
+//   5. fracture  damage (Eq. 23), chains, B0 where chains changed
+//   6. forces    a by Eqs. 11-12 / 24 + gravity + contact
+//   7. kick      v += dt/2 a
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solid_solver/penalty_contact.hpp"
+#include "solid_solver/solid_body.hpp"
+
+namespace solid {
+
+struct SystemStepProposal {
+  SolidTimeStep limit;
+  std::string body;  // which body set it
+};
+
+template <int D>
+class SolidSystem {
+ public:
+  SolidBody<D>& add_body(BodySetup<D> setup);
+  void enable_contact(const ContactParameters& parameters) { contact_.emplace(parameters); }
+  bool has_contact() const { return contact_.has_value(); }
+
+  // Stress and acceleration of the initial state; call once after the bodies are added.
+  void initialise();
+  SystemStepProposal propose_step() const;
+  void step(double dt);
+
+  double time() const { return time_; }
+  std::size_t steps() const { return steps_; }
+  std::vector<std::unique_ptr<SolidBody<D>>>& bodies() { return bodies_; }
+  const std::vector<std::unique_ptr<SolidBody<D>>>& bodies() const { return bodies_; }
+  SolidBody<D>* find_body(const std::string& name);
+  const PenaltyContact<D>* contact() const { return contact_ ? &*contact_ : nullptr; }
+  double contact_energy() const { return contact_ ? contact_->potential_energy() : 0.0; }
+
+  // Sum over bodies of the energies (plus contact), and the balance
+  // kinetic + stored + potential + contact + dissipated, which is constant up to time error.
+  BodyEnergy total_energy() const;
+  double energy_balance() const;
+
+ private:
+  void compute_forces(bool chains_changed, double step);
+
+  std::vector<std::unique_ptr<SolidBody<D>>> bodies_;
+  std::vector<SolidBody<D>*> body_pointers_;
+  std::optional<PenaltyContact<D>> contact_;
+  double time_ = 0.0;
+  std::size_t steps_ = 0;
+  bool chains_changed_ = false;
+};
+
+}  // namespace solid

@@ -1,0 +1,20 @@
+// Kinematic constraints: a set of particles whose velocity is prescribed (zero for a clamp).
+// The particles still deform and carry stress; only their motion is imposed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sph/vector_types.hpp"
+
+namespace solid {
+
+template <int D>
+struct VelocityConstraint {
+  std::string name;
+  std::vector<std::uint32_t> particles;
+  sph::Vec<D> velocity = sph::Vec<D>::Zero();  // [m/s]; zero for a clamped region
+};
+
+}  // namespace solid
