@@ -1,0 +1,190 @@
+#include "fluid_solver/fluid_case.hpp"
+
+#include "sph/lattice.hpp"
+#include "sph/shape_parser.hpp"
+
+namespace fluid {
+
+namespace {
+
+template <int D>
+std::unique_ptr<FluidBody<D>> read_fluid_body(const sph::SceneNode& node, double dx,
+                                              sph::ShapePtr<D>& shape) {
+  auto body = std::make_unique<FluidBody<D>>(node.get<std::string>("name"));
+  shape = sph::parse_shape<D>(node.child("shape"));
+  const double rho0 = node.get_positive("density");
+  // c = 10 U_max (Eq. 2) from the expected maximum speed, or an explicit sound speed.
+  const bool has_speed = node.has("max_speed");
+  const bool has_sound = node.has("sound_speed");
+  if (has_speed == has_sound) {
+    node.fail("give exactly one of 'max_speed' (U_max, c = 10 U_max) or 'sound_speed'");
+  }
+  const double c = has_speed ? artificial_sound_speed(node.get_positive("max_speed"))
+                             : node.get_positive("sound_speed");
+  body->eos = WeaklyCompressibleEos{rho0, c};
+
+  const auto points = sph::lattice_points(*shape, dx);
+  if (points.empty()) node.fail_at("shape", "shape holds no particle at this resolution");
+  body->particles.resize(points.size());
+  const double mass = rho0 * std::pow(dx, D);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    body->position[i] = points[i];
+    body->mass[i] = mass;
+    body->density[i] = rho0;
+    body->volume[i] = mass / rho0;
+    body->particles.ids()[i] = i;
+  }
+
+  if (const auto velocity = node.optional_child("initial_velocity")) {
+    const auto items = velocity->items();
+    if (items.size() != static_cast<std::size_t>(D))
+      velocity->fail("expected " + std::to_string(D) + " formulas, one per velocity component");
+    std::vector<sph::Expression> formulas;
+    const std::vector<std::string> vars = {"x", "y", "z"};
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      try {
+        formulas.push_back(sph::Expression::parse(items[k].scalar_text(), vars));
+      } catch (const std::invalid_argument& e) {
+        items[k].fail(e.what());
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double xyz[3] = {points[i][0], points[i][1], D == 3 ? points[i][D - 1] : 0.0};
+      for (int k = 0; k < D; ++k) body->velocity[i][k] = formulas[k].evaluate(xyz);
+    }
+  }
+  return body;
+}
+
+// Points with some point of the shape's complement within n spacings along one of the 3^D - 1
+// lattice directions.
+template <int D>
+std::vector<Vec<D>> keep_surface_layers(const std::vector<Vec<D>>& points,
+                                        const sph::Shape<D>& shape, double dx, int layers) {
+  std::vector<Vec<D>> directions;
+  std::array<int, D> k;
+  k.fill(-1);
+  while (true) {
+    Vec<D> e;
+    bool zero = true;
+    for (int d = 0; d < D; ++d) {
+      e[d] = k[d];
+      zero = zero && k[d] == 0;
+    }
+    if (!zero) directions.push_back(e);
+    int d = 0;
+    while (d < D && k[d] == 1) k[d++] = -1;
+    if (d == D) break;
+    ++k[d];
+  }
+  std::vector<Vec<D>> kept;
+  for (const auto& x : points) {
+    bool near_surface = false;
+    for (int n = 1; n <= layers && !near_surface; ++n)
+      for (const auto& e : directions)
+        if (!shape.contains(x + (n * dx) * e)) {
+          near_surface = true;
+          break;
+        }
+    if (near_surface) kept.push_back(x);
+  }
+  return kept;
+}
+
+template <int D>
+std::unique_ptr<BoundaryBody<D>> read_wall(const sph::SceneNode& node, double dx,
+                                           sph::ShapePtr<D>& shape) {
+  auto wall = std::make_unique<BoundaryBody<D>>(node.get<std::string>("name"));
+  shape = sph::parse_shape<D>(node.child("shape"));
+  auto points = sph::lattice_points(*shape, dx);
+  if (const auto layers = node.optional_child("layers")) {
+    // Only the particles within `layers` spacings of the wall's surface are kept: deeper ones
+    // are outside every fluid particle's kernel support. This lets a scene give a generous
+    // thickness that stays valid when --set resolution.dx coarsens the lattice.
+    points = keep_surface_layers(points, *shape, dx, node.get_int_in_range("layers", 1, 100));
+  }
+  if (points.empty()) node.fail_at("shape", "shape holds no particle at this resolution");
+  wall->particles.resize(points.size());
+  for (std::size_t a = 0; a < points.size(); ++a) {
+    wall->position[a] = points[a];
+    wall->volume[a] = std::pow(dx, D);
+    wall->particles.ids()[a] = a;
+  }
+  return wall;
+}
+
+template <int D>
+void check_no_overlap(const std::vector<Vec<D>>& points, const sph::Shape<D>& other,
+                      const std::string& other_name, const sph::SceneNode& where) {
+  for (const auto& x : points) {
+    if (other.contains(x)) {
+      where.fail("overlaps body '" + other_name + "' (particles of both would share the lattice)");
+    }
+  }
+}
+
+}  // namespace
+
+template <int D>
+FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
+  const sph::SceneNode root = document.root();
+  FluidCase<D> c;
+  c.scene_name = root.get<std::string>("scene");
+  root.get_int_in_range("dimension", D, D);
+  c.time = sph::read_time_settings(root);
+  c.resolution = sph::read_resolution_settings(root);
+  c.domain = sph::read_domain_settings<D>(root);
+  const double dx = c.resolution.dx;
+
+  // Sections that belong to the other solver are validated there.
+  if (root.has("solids")) root.child("solids").accept_subtree();
+  if (root.has("coupling")) root.child("coupling").accept_subtree();
+
+  const auto fluids = root.child("fluids").items();
+  if (fluids.size() != 1) root.fail_at("fluids", "exactly one fluid body is supported");
+  sph::ShapePtr<D> fluid_shape;
+  auto body = read_fluid_body<D>(fluids[0], dx, fluid_shape);
+  sph::check_inside_domain(*fluid_shape, c.domain, fluids[0].child("shape"));
+
+  const double reference_speed = fluids[0].has("max_speed")
+                                     ? fluids[0].get_positive("max_speed")
+                                     : body->eos.sound_speed / 10.0;
+  sph::Kernel<D> kernel(c.resolution.kernel, c.resolution.smoothing_length());
+  c.system = std::make_unique<FluidSystem<D>>(std::move(body), dx, kernel, reference_speed,
+                                              c.domain.periodic);
+
+  std::vector<std::string> wall_names;
+  std::vector<sph::ShapePtr<D>> wall_shapes;
+  if (const auto walls = root.optional_child("walls")) {
+    for (const sph::SceneNode& node : walls->items()) {
+      sph::ShapePtr<D> shape;
+      auto wall = read_wall<D>(node, dx, shape);
+      sph::check_inside_domain(*shape, c.domain, node.child("shape"));
+      check_no_overlap(c.system->fluid().position, *shape, wall->particles.name(),
+                       fluids[0].child("shape"));
+      for (std::size_t w = 0; w < wall_shapes.size(); ++w)
+        check_no_overlap(wall->position, *wall_shapes[w], wall_names[w], node.child("shape"));
+      wall_names.push_back(wall->particles.name());
+      wall_shapes.push_back(shape);
+      c.system->add_boundary(std::move(wall));
+    }
+  }
+
+  c.effects = build_fluid_effects<D>(fluids[0].child("effects"), *c.system);
+
+  if (const auto numerics = root.optional_child("numerics")) {
+    c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
+  }
+
+  if (const auto probes = root.optional_child("probes")) {
+    for (const sph::SceneNode& node : probes->items())
+      c.probes.push_back(make_fluid_probe<D>(node, dx, wall_names));
+  }
+  document.check_all_consumed();
+  return c;
+}
+
+template FluidCase<2> build_fluid_case<2>(const sph::SceneDocument&);
+template FluidCase<3> build_fluid_case<3>(const sph::SceneDocument&);
+
+}  // namespace fluid

@@ -1,0 +1,140 @@
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "fluid_solver/fluid_probe.hpp"
+#include "sph/shape_parser.hpp"
+
+namespace fluid {
+
+namespace {
+
+const char* axis_name(int axis) { return axis == 0 ? "x" : (axis == 1 ? "y" : "z"); }
+
+// front: the leading edge of the fluid along an axis, among particles below `max_height` (on
+// the last axis). A particle's centre sits dx/2 inside the fluid it represents, so the edge is
+// the largest centre coordinate plus dx/2, the convention under which the initial column of
+// width a reads exactly a.
+template <int D>
+class FrontProbe : public FluidProbe<D> {
+ public:
+  FrontProbe(std::string name, int axis, double max_height, double dx)
+      : FluidProbe<D>(std::move(name)), axis_(axis), max_height_(max_height), dx_(dx) {}
+  std::vector<std::string> columns() const override { return {axis_name(axis_)}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    double front = std::numeric_limits<double>::lowest();
+    for (const auto& x : system.fluid().position)
+      if (x[D - 1] <= max_height_) front = std::max(front, x[axis_]);
+    return {front + 0.5 * dx_};
+  }
+
+ private:
+  int axis_;
+  double max_height_;
+  double dx_;
+};
+
+// wall_pressure: the mean pressure the fluid exerts on the part of a wall inside `region`,
+// from the summed fluid forces of Eqs. 20-21 on its particles: p = -F . n / area, with n the
+// face's unit normal pointing into the fluid and `area` the loaded length (2D) or area (3D).
+template <int D>
+class WallPressureProbe : public FluidProbe<D> {
+ public:
+  WallPressureProbe(std::string name, std::size_t wall, sph::ShapePtr<D> region, Vec<D> normal,
+                    double area)
+      : FluidProbe<D>(std::move(name)),
+        wall_(wall),
+        region_(std::move(region)),
+        normal_(normal.normalized()),
+        area_(area) {}
+  std::vector<std::string> columns() const override { return {"p", "fx", "fy"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    BoundaryBody<D>& wall = *system.boundaries()[wall_];
+    system.compute_boundary_loads(wall);
+    Vec<D> total = Vec<D>::Zero();
+    for (std::size_t a = 0; a < wall.size(); ++a)
+      if (region_->contains(wall.position[a])) total += wall.force[a];
+    return {-total.dot(normal_) / area_, total[0], total[1]};
+  }
+
+ private:
+  std::size_t wall_;
+  sph::ShapePtr<D> region_;
+  Vec<D> normal_;
+  double area_;
+};
+
+// kinetic_energy: E_k = sum 1/2 m v^2 of the fluid [J, or J/m in 2D].
+template <int D>
+class KineticEnergyProbe : public FluidProbe<D> {
+ public:
+  using FluidProbe<D>::FluidProbe;
+  std::vector<std::string> columns() const override { return {"ek"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    const FluidBody<D>& f = system.fluid();
+    double ek = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) ek += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
+    return {ek};
+  }
+};
+
+// point_pressure: Shepard-interpolated fluid pressure at a point.
+template <int D>
+class PointPressureProbe : public FluidProbe<D> {
+ public:
+  PointPressureProbe(std::string name, Vec<D> point)
+      : FluidProbe<D>(std::move(name)), point_(point) {}
+  std::vector<std::string> columns() const override { return {"p"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    const FluidBody<D>& f = system.fluid();
+    double weighted = 0.0;
+    double weight = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double w = system.kernel().value(
+          system.periodic_box().displacement(point_, f.position[i]).norm());
+      weighted += w * f.volume[i] * f.pressure[i];
+      weight += w * f.volume[i];
+    }
+    return {weight > 0.0 ? weighted / weight : 0.0};
+  }
+
+ private:
+  Vec<D> point_;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, double dx,
+                                                const std::vector<std::string>& boundary_names) {
+  const std::string name = node.get<std::string>("name");
+  const std::string type =
+      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure"});
+  if (type == "front") {
+    const int axis = node.get_int_in_range_or("axis", 0, D - 1, 0);
+    const double max_height =
+        node.get_or<double>("max_height", std::numeric_limits<double>::max());
+    return std::make_unique<FrontProbe<D>>(name, axis, max_height, dx);
+  }
+  if (type == "wall_pressure") {
+    const std::string wall = node.get<std::string>("wall");
+    const auto it = std::find(boundary_names.begin(), boundary_names.end(), wall);
+    if (it == boundary_names.end()) node.fail_at("wall", "no wall named '" + wall + "'");
+    const Vec<D> normal = node.get_vec<D>("normal");
+    if (normal.norm() == 0.0) node.fail_at("normal", "normal must not be zero");
+    return std::make_unique<WallPressureProbe<D>>(
+        name, static_cast<std::size_t>(it - boundary_names.begin()),
+        sph::parse_shape<D>(node.child("region")), normal, node.get_positive("area"));
+  }
+  if (type == "point_pressure") {
+    return std::make_unique<PointPressureProbe<D>>(name, node.get_vec<D>("point"));
+  }
+  return std::make_unique<KineticEnergyProbe<D>>(name);
+}
+
+template std::unique_ptr<FluidProbe<2>> make_fluid_probe<2>(const sph::SceneNode&, double,
+                                                            const std::vector<std::string>&);
+template std::unique_ptr<FluidProbe<3>> make_fluid_probe<3>(const sph::SceneNode&, double,
+                                                            const std::vector<std::string>&);
+
+}  // namespace fluid
