@@ -29,7 +29,8 @@ std::uint64_t cell_key(const std::array<std::int64_t, D>& c) {
 
 template <int D>
 ReferenceNeighbours<D> build_reference_neighbours(const std::vector<Vec<D>>& reference_positions,
-                                                  const sph::Kernel<D>& kernel) {
+                                                  const sph::Kernel<D>& kernel,
+                                                  const PairVisibility<D>& visible) {
   const std::size_t n = reference_positions.size();
   ReferenceNeighbours<D> list;
   list.offsets.assign(n + 1, 0);
@@ -60,7 +61,9 @@ ReferenceNeighbours<D> build_reference_neighbours(const std::vector<Vec<D>>& ref
       for (std::uint32_t j : it->second) {
         if (j == i) continue;
         const double r = (reference_positions[j] - reference_positions[i]).norm();
-        if (r < support) rows[i].push_back(j);
+        if (r >= support) continue;
+        if (visible && !visible(reference_positions[i], reference_positions[j])) continue;
+        rows[i].push_back(j);
       }
     }
     std::sort(rows[i].begin(), rows[i].end());
@@ -82,8 +85,10 @@ ReferenceNeighbours<D> build_reference_neighbours(const std::vector<Vec<D>>& ref
 }
 
 template ReferenceNeighbours<2> build_reference_neighbours<2>(const std::vector<Vec<2>>&,
-                                                              const sph::Kernel<2>&);
+                                                              const sph::Kernel<2>&,
+                                                              const PairVisibility<2>&);
 template ReferenceNeighbours<3> build_reference_neighbours<3>(const std::vector<Vec<3>>&,
-                                                              const sph::Kernel<3>&);
+                                                              const sph::Kernel<3>&,
+                                                              const PairVisibility<3>&);
 
 }  // namespace solid

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "sph/kernel.hpp"
@@ -45,10 +46,18 @@ Vec<D> reference_kernel_gradient(const Vec<D>& separation_ij, const sph::Kernel<
   return kernel.derivative(r) * (-separation_ij / r);
 }
 
+// Decides whether two particles of one body may interact: true when the straight line between
+// them stays in the material. Used so that the faces of a notch narrower than the kernel
+// support do not interact across the gap.
+template <int D>
+using PairVisibility = std::function<bool(const Vec<D>& R_i, const Vec<D>& R_j)>;
+
 // Pairs every particle with all others closer than the kernel support at the reference
-// positions. Uses its own uniform binning (built once per run, so simplicity beats speed here).
+// positions (and visible, if `visible` is given). Uses its own uniform binning: it runs once
+// per body, so simplicity beats speed (the shared sph/neighbour_list serves moving particles).
 template <int D>
 ReferenceNeighbours<D> build_reference_neighbours(const std::vector<Vec<D>>& reference_positions,
-                                                  const sph::Kernel<D>& kernel);
+                                                  const sph::Kernel<D>& kernel,
+                                                  const PairVisibility<D>& visible = {});
 
 }  // namespace solid

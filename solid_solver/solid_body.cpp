@@ -52,7 +52,12 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
   model_->allocate_state(storage_);
   wave_speed_ = model_->elastic().longitudinal_wave_speed(density_);
 
-  neighbours_ = build_reference_neighbours<D>(*reference_position_, kernel_);
+  neighbours_ = build_reference_neighbours<D>(*reference_position_, kernel_, setup.pair_visibility);
+  if (!setup.initial_velocity.empty()) {
+    if (setup.initial_velocity.size() != n)
+      throw std::invalid_argument("body '" + name_ + "': initial velocity size mismatch");
+    *velocity_ = setup.initial_velocity;
+  }
   if (setup.fracture) {
     if (!model_->effective_plastic_strain())
       throw std::invalid_argument("body '" + name_ + "': fracture needs a plastic model (model '" +

@@ -34,6 +34,8 @@ struct BodySetup {
   std::optional<Vec<D>> gravity;
   bool contact = false;
   std::vector<VelocityConstraint<D>> constraints;
+  std::vector<Vec<D>> initial_velocity;  // empty: at rest
+  PairVisibility<D> pair_visibility;     // empty: all pairs within the support interact
 };
 
 // Energy bookkeeping of one body [J, or J/m in 2D].

@@ -20,13 +20,22 @@ SolidBody<D>* SolidSystem<D>::find_body(const std::string& name) {
 
 template <int D>
 void SolidSystem<D>::compute_forces(bool chains_changed, double step) {
-  if (contact_) contact_->compute(body_pointers_, chains_changed);
+  sph::StageTimers& timers = timers_ ? *timers_ : own_timers_;
+  if (contact_) {
+    auto scope = timers.scope("contact");
+    contact_->compute(body_pointers_, chains_changed);
+  }
+  {
+    auto scope = timers.scope("stress");
+    for (auto* body : body_pointers_) body->compute_stress(step);
+  }
   bool changed = false;
-  for (auto* body : body_pointers_) {
-    body->compute_stress(step);
-    changed = body->update_fracture() || changed;
+  {
+    auto scope = timers.scope("fracture");
+    for (auto* body : body_pointers_) changed = body->update_fracture() || changed;
   }
   chains_changed_ = changed;
+  auto scope = timers.scope("forces");
   for (auto* body : body_pointers_) body->compute_acceleration();
 }
 
@@ -49,12 +58,19 @@ SystemStepProposal SolidSystem<D>::propose_step() const {
 
 template <int D>
 void SolidSystem<D>::step(double dt) {
-  for (auto* body : body_pointers_) {
-    body->kick(0.5 * dt);
-    body->drift(dt);
+  sph::StageTimers& timers = timers_ ? *timers_ : own_timers_;
+  {
+    auto scope = timers.scope("integration");
+    for (auto* body : body_pointers_) {
+      body->kick(0.5 * dt);
+      body->drift(dt);
+    }
   }
   compute_forces(chains_changed_, dt);
-  for (auto* body : body_pointers_) body->kick(0.5 * dt);
+  {
+    auto scope = timers.scope("integration");
+    for (auto* body : body_pointers_) body->kick(0.5 * dt);
+  }
   time_ += dt;
   ++steps_;
 }

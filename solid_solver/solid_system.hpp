@@ -18,6 +18,7 @@
 
 #include "solid_solver/penalty_contact.hpp"
 #include "solid_solver/solid_body.hpp"
+#include "sph/stage_timers.hpp"
 
 namespace solid {
 
@@ -31,6 +32,8 @@ class SolidSystem {
  public:
   SolidBody<D>& add_body(BodySetup<D> setup);
   void enable_contact(const ContactParameters& parameters) { contact_.emplace(parameters); }
+  // Optional per-stage wall-clock accounting (integration, contact, stress, fracture, forces).
+  void set_timers(sph::StageTimers* timers) { timers_ = timers; }
   bool has_contact() const { return contact_.has_value(); }
 
   // Stress and acceleration of the initial state; call once after the bodies are added.
@@ -60,6 +63,8 @@ class SolidSystem {
   double time_ = 0.0;
   std::size_t steps_ = 0;
   bool chains_changed_ = false;
+  sph::StageTimers* timers_ = nullptr;
+  sph::StageTimers own_timers_;  // used when none is given, so the stages need no branches
 };
 
 }  // namespace solid

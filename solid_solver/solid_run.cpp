@@ -1,0 +1,256 @@
+#include "solid_solver/solid_run.hpp"
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "solid_solver/solid_probes.hpp"
+#include "solid_solver/solid_scene.hpp"
+#include "solid_solver/solid_system.hpp"
+#include "sph/memory_usage.hpp"
+#include "sph/probe_csv.hpp"
+#include "sph/progress_line.hpp"
+#include "sph/pvd_series.hpp"
+#include "sph/scene_error.hpp"
+#include "sph/stage_timers.hpp"
+#include "sph/summary.hpp"
+#include "sph/vtp_writer.hpp"
+
+namespace solid {
+
+namespace {
+
+std::string vtp_name(const std::string& body, int index) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%05d", index);
+  return body + "_" + number + ".vtp";
+}
+
+template <int D>
+class SolidRun {
+ public:
+  SolidRun(SolidScene<D> scene, const RunOptions& options)
+      : scene_(std::move(scene)), options_(options), summary_(options.out / "summary.json") {
+    for (auto& setup : scene_.bodies) system_.add_body(std::move(setup));
+    if (scene_.contact) system_.enable_contact(*scene_.contact);
+    system_.set_timers(&timers_);
+    for (const auto& spec : scene_.probes) {
+      probes_.push_back(make_probe<D>(spec, system_));
+      csv_.emplace_back(options.out / "probes" / (spec.name + ".csv"), probes_.back()->columns());
+    }
+    for (const auto& body : system_.bodies())
+      series_.emplace_back(options.out / (body->name() + ".pvd"));
+  }
+
+  int execute() {
+    const auto start = std::chrono::steady_clock::now();
+    write_static_summary();
+    summary_.write();
+    system_.initialise();
+    sample_probes();
+    write_output();
+
+    const double end = scene_.end_time;
+    const double tolerance = 1e-9 * end;
+    double next_probe = scene_.probe_interval;
+    double next_output = scene_.output_interval;
+    std::optional<sph::ProgressLine> progress;
+    if (options_.progress) progress.emplace(end);
+    std::optional<std::string> failure;
+
+    while (system_.time() < end - tolerance) {
+      const SystemStepProposal proposal = system_.propose_step();
+      const double t = system_.time();
+      double dt = proposal.limit.step;
+      const double next_event = std::min({next_probe, next_output, end});
+      bool clipped = false;
+      if (t + dt > next_event - tolerance) {
+        dt = next_event - t;
+        clipped = true;
+      }
+      ++limiter_counts_[clipped ? "output_time" : proposal.limit.criterion];
+      ++limiting_bodies_[proposal.body];
+      system_.step(dt);
+      if (progress) progress->update(system_.time(), dt, proposal.limit.criterion);
+
+      if (system_.time() >= next_probe - tolerance) {
+        next_probe += scene_.probe_interval;
+        failure = check_state();
+        sample_probes();
+        if (failure) break;
+      }
+      if (system_.time() >= next_output - tolerance) {
+        next_output += scene_.output_interval;
+        write_output();
+        summary_.json()["end_time"] = system_.time();
+        summary_.write();
+      }
+    }
+    if (progress) progress->finish();
+    if (failure) {
+      write_output();  // the state that failed, for diagnosis
+      std::cerr << "aborted: " << *failure << "\n";
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_final_summary(wall, failure);
+    return failure ? 1 : 0;
+  }
+
+ private:
+  std::optional<std::string> check_state() const {
+    for (const auto& body : system_.bodies()) {
+      if (!body->all_finite())
+        return "non-finite position or velocity in body '" + body->name() +
+               "' at t = " + std::to_string(system_.time());
+      for (const auto& x : body->position())
+        if (!scene_.domain.contains(x))
+          return "a particle of body '" + body->name() +
+                 "' left the domain at t = " + std::to_string(system_.time());
+    }
+    return std::nullopt;
+  }
+
+  void sample_probes() {
+    auto scope = timers_.scope("probes");
+    for (std::size_t k = 0; k < probes_.size(); ++k)
+      csv_[k].write(system_.time(), probes_[k]->sample(system_));
+  }
+
+  void write_output() {
+    auto scope = timers_.scope("output");
+    for (std::size_t b = 0; b < system_.bodies().size(); ++b) {
+      const auto& body = *system_.bodies()[b];
+      const std::string file = vtp_name(body.name(), output_index_);
+      sph::write_vtp(options_.out / "vtk" / file, body.storage());
+      series_[b].add(system_.time(), "vtk/" + file);
+    }
+    ++output_index_;
+  }
+
+  nlohmann::json chain_counts() const {
+    nlohmann::json chains = nlohmann::json::object();
+    for (const auto& body : system_.bodies()) {
+      ChainCounts c;
+      if (body->fracture())
+        c = body->fracture()->counts();
+      else
+        c.intact = body->neighbours().entry_count() / 2;
+      chains[body->name()] = {{"intact", c.intact}, {"damaged", c.damaged}, {"broken", c.broken}};
+    }
+    return chains;
+  }
+
+  void write_static_summary() {
+    auto& j = summary_.json();
+    j["scene"] = scene_.name;
+    j["scene_file"] = options_.scene.string();
+    j["solver"] = "solid_solver";
+    j["version"] = FSI_VERSION;
+    j["dimension"] = D;
+    j["parameters"] = scene_.parameters;
+    j["overrides"] = options_.overrides;
+    j["end_time_requested"] = scene_.end_time;
+    j["end_time"] = 0.0;
+    j["threads"] = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    nlohmann::json particles = nlohmann::json::object();
+    nlohmann::json bodies = nlohmann::json::object();
+    for (const auto& body : system_.bodies()) {
+      particles[body->name()] = body->size();
+      bodies[body->name()] = {{"model", body->model().name()},
+                              {"wave_speed", body->wave_speed()},
+                              {"smoothing_length", body->smoothing_length()},
+                              {"fracture", body->fracture() != nullptr},
+                              {"contact", body->has_contact()}};
+    }
+    j["particles"] = particles;
+    j["bodies"] = bodies;
+    j["resolution"] = {{"dx", scene_.spacing}};
+  }
+
+  void write_final_summary(double wall, const std::optional<std::string>& failure) {
+    auto& j = summary_.json();
+    j["end_time"] = system_.time();
+    j["wall_seconds"] = wall;
+    j["steps"] = {{"solid", system_.steps()}};
+    j["stages_seconds"] = timers_.to_json();
+    nlohmann::json limits = nlohmann::json::object();
+    const double steps = std::max<double>(1.0, static_cast<double>(system_.steps()));
+    for (const auto& [criterion, count] : limiter_counts_) limits[criterion] = count / steps;
+    j["time_step_limited_by"] = limits;
+    nlohmann::json bodies = nlohmann::json::object();
+    for (const auto& [body, count] : limiting_bodies_) bodies[body] = count / steps;
+    j["time_step_limiting_body"] = bodies;
+    j["chains"] = chain_counts();
+    const BodyEnergy e = system_.total_energy();
+    j["energy"] = {{"kinetic", e.kinetic},
+                   {"stored", e.stored},
+                   {"gravity", e.gravity_potential},
+                   {"contact", system_.contact_energy()},
+                   {"plastic_work", e.plastic_work},
+                   {"damping_work", e.damping_work},
+                   {"fracture_release", e.fracture_release},
+                   {"balance", system_.energy_balance()}};
+    double particle_count = 0.0;
+    std::size_t bytes = 0;
+    for (const auto& body : system_.bodies()) {
+      particle_count += static_cast<double>(body->size());
+      bytes += body->storage().bytes();
+    }
+    j["performance"] = {
+        {"solid_particle_steps_per_second",
+         wall > 0 ? particle_count * static_cast<double>(system_.steps()) / wall : 0.0},
+        {"storage_bytes_per_particle", bytes / std::max(1.0, particle_count)},
+        {"peak_rss_bytes", sph::peak_resident_bytes()}};
+    if (failure)
+      summary_.set_status_aborted(*failure);
+    else
+      summary_.set_status_completed();
+    summary_.write();
+  }
+
+  SolidScene<D> scene_;
+  const RunOptions& options_;
+  SolidSystem<D> system_;
+  sph::Summary summary_;
+  sph::StageTimers timers_;
+  std::vector<std::unique_ptr<SolidProbe<D>>> probes_;
+  std::vector<sph::ProbeCsv> csv_;
+  std::vector<sph::PvdSeries> series_;
+  std::map<std::string, std::size_t> limiter_counts_;
+  std::map<std::string, std::size_t> limiting_bodies_;
+  int output_index_ = 0;
+};
+
+template <int D>
+int run_dimension(const sph::SceneDocument& document, const RunOptions& options) {
+  SolidScene<D> scene = read_solid_scene<D>(document.root());
+  document.check_all_consumed();
+  return SolidRun<D>(std::move(scene), options).execute();
+}
+
+}  // namespace
+
+int run_solid_scene(const RunOptions& options) {
+  std::optional<tbb::global_control> threads;
+  if (options.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+  try {
+    const sph::SceneDocument document = sph::SceneDocument::load(options.scene, options.overrides);
+    const int dimension = read_scene_dimension(document.root());
+    return dimension == 2 ? run_dimension<2>(document, options)
+                          : run_dimension<3>(document, options);
+  } catch (const sph::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace solid

@@ -1,0 +1,21 @@
+// Runs a solid scene standalone: the time loop with output, probes and summary.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace solid {
+
+struct RunOptions {
+  std::filesystem::path scene;
+  std::filesystem::path out;
+  std::vector<std::string> overrides;  // --set key.path=value
+  int threads = 0;                     // 0: all cores
+  bool progress = true;
+};
+
+// Exit codes: 0 completed, 1 aborted (NaN, particle left the domain, I/O), 2 bad scene input.
+int run_solid_scene(const RunOptions& options);
+
+}  // namespace solid

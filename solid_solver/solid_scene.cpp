@@ -1,0 +1,255 @@
+#include "solid_solver/solid_scene.hpp"
+
+#include <set>
+
+#include "solid_solver/constitutive_registry.hpp"
+#include "solid_solver/scene_parameter_reader.hpp"
+#include "solid_solver/solid_effects.hpp"
+#include "solid_solver/unknown_name_error.hpp"
+#include "sph/lattice.hpp"
+#include "sph/shape_parser.hpp"
+
+namespace solid {
+
+namespace {
+
+constexpr const char* kAxisNames[] = {"x", "y", "z"};
+
+// Formulas may use the scene's parameters (and, for fields, the coordinates).
+struct FormulaContext {
+  std::vector<std::string> names;
+  std::vector<double> values;
+
+  double evaluate(const sph::SceneNode& node, const std::string& key) const {
+    return node.get_expression(key, names).evaluate(values);
+  }
+};
+
+FormulaContext parameter_context(const std::map<std::string, double>& parameters) {
+  FormulaContext context;
+  for (const auto& [name, value] : parameters) {
+    context.names.push_back(name);
+    context.values.push_back(value);
+  }
+  return context;
+}
+
+std::map<std::string, double> read_parameters(const sph::SceneNode& root) {
+  std::map<std::string, double> parameters;
+  const auto node = root.optional_child("parameters");
+  if (!node) return parameters;
+  for (const std::string& key : node->keys()) {
+    if (key == "x" || key == "y" || key == "z" || key == "t")
+      node->fail_at(key, "parameter names x, y, z and t are reserved for coordinates and time");
+    parameters[key] = node->get<double>(key);
+  }
+  return parameters;
+}
+
+template <int D>
+Vec<D> read_formula_vector(const sph::SceneNode& node, const std::string& key,
+                           const FormulaContext& context) {
+  const sph::SceneNode list = node.child(key);
+  const auto items = list.items();
+  if (items.size() != static_cast<std::size_t>(D))
+    node.fail_at(key, "expected " + std::to_string(D) + " components");
+  Vec<D> v;
+  for (int d = 0; d < D; ++d) {
+    const auto expression = sph::Expression::parse(items[d].scalar_text(), context.names);
+    v[d] = expression.evaluate(context.values);
+  }
+  return v;
+}
+
+template <int D>
+std::vector<std::uint32_t> particles_in(const sph::Shape<D>& region,
+                                        const std::vector<Vec<D>>& positions) {
+  std::vector<std::uint32_t> selected;
+  for (std::uint32_t i = 0; i < positions.size(); ++i)
+    if (region.contains(positions[i])) selected.push_back(i);
+  return selected;
+}
+
+template <int D>
+std::vector<VelocityConstraint<D>> read_constraints(const sph::SceneNode& body_node,
+                                                    const std::vector<Vec<D>>& positions,
+                                                    const FormulaContext& context) {
+  std::vector<VelocityConstraint<D>> constraints;
+  const auto list = body_node.optional_child("constraints");
+  if (!list) return constraints;
+  for (const sph::SceneNode& item : list->items()) {
+    VelocityConstraint<D> constraint;
+    constraint.name = item.get<std::string>("name");
+    const std::string type = item.get_choice("type", {"clamp", "velocity"});
+    if (const auto region = item.optional_child("region")) {
+      constraint.particles = particles_in<D>(*sph::parse_shape<D>(*region), positions);
+      if (constraint.particles.empty())
+        item.fail_at("region", "the region contains no particle of the body");
+    } else {
+      for (std::uint32_t i = 0; i < positions.size(); ++i) constraint.particles.push_back(i);
+    }
+    if (type == "velocity") constraint.velocity = read_formula_vector<D>(item, "velocity", context);
+    constraints.push_back(std::move(constraint));
+  }
+  return constraints;
+}
+
+template <int D>
+std::vector<Vec<D>> read_initial_velocity(const sph::SceneNode& body_node,
+                                          const std::vector<Vec<D>>& positions,
+                                          const FormulaContext& parameters) {
+  const auto node = body_node.optional_child("initial_velocity");
+  if (!node) return {};
+  std::vector<std::string> names = {"x", "y", "z"};
+  names.insert(names.end(), parameters.names.begin(), parameters.names.end());
+  std::vector<std::optional<sph::Expression>> component(D);
+  for (int d = 0; d < D; ++d)
+    if (node->has(kAxisNames[d])) component[d] = node->get_expression(kAxisNames[d], names);
+  std::vector<Vec<D>> velocity(positions.size(), Vec<D>::Zero());
+  std::vector<double> values(names.size(), 0.0);
+  std::copy(parameters.values.begin(), parameters.values.end(), values.begin() + 3);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    for (int d = 0; d < D; ++d) values[d] = positions[i][d];
+    for (int d = 0; d < D; ++d)
+      if (component[d]) velocity[i][d] = component[d]->evaluate(values);
+  }
+  return velocity;
+}
+
+template <int D>
+BodySetup<D> read_body(const sph::SceneNode& node, double dx, sph::KernelType kernel,
+                       double smoothing_ratio, const sph::BoundingBox<D>& domain,
+                       const FormulaContext& context, std::optional<ContactParameters>& contact) {
+  BodySetup<D> body;
+  body.name = node.get<std::string>("name");
+  body.spacing = dx;
+  body.kernel = kernel;
+  body.smoothing_ratio = smoothing_ratio;
+
+  const sph::ShapePtr<D> shape = sph::parse_shape<D>(node.child("shape"));
+  body.positions = sph::lattice_points<D>(*shape, dx);
+  if (body.positions.empty()) node.fail_at("shape", "the shape holds no lattice point at this dx");
+  for (const auto& x : body.positions)
+    if (!domain.contains(x)) node.fail_at("shape", "the body reaches outside the domain");
+  // Pairs interact only if the segment between them stays in the material (notches).
+  body.pair_visibility = [shape](const Vec<D>& a, const Vec<D>& b) {
+    return shape->contains(0.5 * (a + b));
+  };
+
+  const sph::SceneNode material = node.child("material");
+  body.density = material.get_positive("density");
+  const std::string model_name = material.get<std::string>("model");
+  SceneParameterReader parameters(material);
+  try {
+    body.model = make_constitutive_model<D>(model_name, parameters);
+  } catch (const UnknownNameError& error) {
+    material.fail_at("model", error.what());
+  }
+
+  if (const auto effects = node.optional_child("effects"))
+    read_solid_effects<D>(*effects, EffectTarget<D>{body, contact});
+  body.constraints = read_constraints<D>(node, body.positions, context);
+  body.initial_velocity = read_initial_velocity<D>(node, body.positions, context);
+  return body;
+}
+
+template <int D>
+ProbeSpec<D> read_probe(const sph::SceneNode& node, const std::set<std::string>& bodies) {
+  ProbeSpec<D> probe;
+  probe.name = node.get<std::string>("name");
+  probe.type = node.get_choice("type", {"displacement", "chains", "contact_force", "energy"});
+  auto read_body_name = [&](const char* key) {
+    const std::string name = node.get<std::string>(key);
+    if (!bodies.count(name)) {
+      std::vector<std::string> known(bodies.begin(), bodies.end());
+      node.fail_at(key, UnknownNameError("body", name, known).what());
+    }
+    return name;
+  };
+  if (probe.type != "energy") probe.body = read_body_name("body");
+  if (probe.type == "displacement") {
+    probe.point = node.get_vec<D>("point");
+    const auto axes = node.get_or<std::vector<std::string>>(
+        "components", std::vector<std::string>(kAxisNames, kAxisNames + D));
+    for (const auto& axis : axes) {
+      int index = -1;
+      for (int d = 0; d < D; ++d)
+        if (axis == kAxisNames[d]) index = d;
+      if (index < 0)
+        node.fail_at("components",
+                     "components are axis names: x, y" + std::string(D == 3 ? ", z" : ""));
+      probe.components.push_back(index);
+    }
+    if (node.has("reaction_of")) probe.reaction_of = read_body_name("reaction_of");
+  }
+  return probe;
+}
+
+}  // namespace
+
+int read_scene_dimension(const sph::SceneNode& root) {
+  return root.get_int_in_range("dimension", 2, 3);
+}
+
+template <int D>
+SolidScene<D> read_solid_scene(const sph::SceneNode& root) {
+  SolidScene<D> scene;
+  scene.name = root.get<std::string>("scene");
+  read_scene_dimension(root);
+  scene.parameters = read_parameters(root);
+  const FormulaContext context = parameter_context(scene.parameters);
+
+  const sph::SceneNode time = root.child("time");
+  scene.end_time = context.evaluate(time, "end");
+  if (!(scene.end_time > 0.0)) time.fail_at("end", "the end time must be > 0");
+  scene.output_interval = time.get_positive("output_interval");
+  scene.probe_interval = time.get_positive_or("probe_interval", scene.output_interval);
+
+  const sph::SceneNode resolution = root.child("resolution");
+  scene.spacing = resolution.get_positive("dx");
+  const std::string kernel_name =
+      resolution.get_choice_or("kernel", {"wendland_c2", "cubic_spline"}, "wendland_c2");
+  const sph::KernelType kernel = sph::kernel_type_from_name(kernel_name);
+  const double smoothing_ratio = resolution.get_in_range_or("smoothing_ratio", 0.5, 4.0, 1.3);
+
+  const sph::SceneNode domain = root.child("domain");
+  scene.domain = {domain.get_vec<D>("lower"), domain.get_vec<D>("upper")};
+  if (!(scene.domain.lower.array() < scene.domain.upper.array()).all())
+    domain.fail("domain: lower must be below upper in every axis");
+
+  std::set<std::string> names;
+  const sph::SceneNode solids = root.child("solids");
+  for (const sph::SceneNode& item : solids.items()) {
+    scene.bodies.push_back(read_body<D>(item, scene.spacing, kernel, smoothing_ratio, scene.domain,
+                                        context, scene.contact));
+    if (!names.insert(scene.bodies.back().name).second)
+      item.fail_at("name", "two solids share the name '" + scene.bodies.back().name + "'");
+  }
+  if (scene.bodies.empty()) solids.fail("a solid scene needs at least one body under solids");
+
+  if (const auto probes = root.optional_child("probes")) {
+    std::set<std::string> probe_names;
+    for (const sph::SceneNode& item : probes->items()) {
+      scene.probes.push_back(read_probe<D>(item, names));
+      const ProbeSpec<D>& probe = scene.probes.back();
+      if (probe.type == "displacement") {
+        const double reach = 2.0 * smoothing_ratio * scene.spacing;
+        bool near = false;
+        for (const auto& body : scene.bodies)
+          if (body.name == probe.body)
+            for (const auto& x : body.positions) near = near || (x - probe.point).norm() < reach;
+        if (!near)
+          item.fail_at("point", "no particle of body '" + probe.body +
+                                    "' within a kernel support of this point");
+      }
+      if (!probe_names.insert(scene.probes.back().name).second)
+        item.fail_at("name", "two probes share the name '" + scene.probes.back().name + "'");
+    }
+  }
+  return scene;
+}
+
+template SolidScene<2> read_solid_scene<2>(const sph::SceneNode&);
+template SolidScene<3> read_solid_scene<3>(const sph::SceneNode&);
+
+}  // namespace solid

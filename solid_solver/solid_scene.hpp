@@ -1,0 +1,68 @@
+// A solid scene as read from its YAML file: bodies ready to build, probes, times and output.
+//
+// Scene keys (shared conventions of the project, solid part):
+//   scene: name            dimension: 2 | 3
+//   parameters: {NAME: number, ...}   optional; usable by name in every formula below
+//   time: {end, output_interval, probe_interval (default output_interval)}
+//         end may be a formula of the parameters (ice_beam: 0.8 / loading_time_scale)
+//   resolution: {dx, kernel: wendland_c2 | cubic_spline, smoothing_ratio: 1.3}
+//   domain: {lower, upper}            particles leaving it abort the run
+//   solids:
+//     - name, shape (sph/shape_parser.hpp)
+//       material: {model: linear_elastic | neo_hookean | j2_plasticity, density, ...}
+//       effects: {gravity: {...}, damping: {...}, fracture: {...}, contact: {...}}
+//       constraints: [{name, type: clamp | velocity, region: shape (default: whole body),
+//                      velocity: [formula, ...]}]
+//       initial_velocity: {x: formula, y: formula, z: formula} in x, y, z and the parameters
+//   probes:
+//     - {name, type: displacement, body, point, components: [x, y], reaction_of: BODY}
+//     - {name, type: chains, body}
+//     - {name, type: contact_force, body}
+//     - {name, type: energy}
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solid_solver/penalty_contact.hpp"
+#include "solid_solver/solid_body.hpp"
+#include "sph/scene_node.hpp"
+#include "sph/shape.hpp"
+
+namespace solid {
+
+template <int D>
+struct ProbeSpec {
+  std::string name;
+  std::string type;  // displacement | chains | contact_force | energy
+  std::string body;
+  Vec<D> point = Vec<D>::Zero();  // displacement: reference position
+  std::vector<int> components;    // displacement: axes written (0 = x ...)
+  std::string reaction_of;        // displacement: also write this body's contact force
+};
+
+template <int D>
+struct SolidScene {
+  std::string name;
+  std::map<std::string, double> parameters;
+  double end_time = 0.0;
+  double output_interval = 0.0;
+  double probe_interval = 0.0;
+  double spacing = 0.0;
+  sph::BoundingBox<D> domain;
+  std::vector<BodySetup<D>> bodies;
+  std::optional<ContactParameters> contact;
+  std::vector<ProbeSpec<D>> probes;
+};
+
+// The `dimension` key (2 or 3), read first to pick the template instance.
+int read_scene_dimension(const sph::SceneNode& root);
+
+// Reads everything; SceneError on any problem (the caller exits 2). Does not check for unread
+// keys: call SceneDocument::check_all_consumed() afterwards.
+template <int D>
+SolidScene<D> read_solid_scene(const sph::SceneNode& root);
+
+}  // namespace solid
