@@ -38,3 +38,5 @@ probes:
     region: {box: {lower: [0.0, -0.05], upper: [0.584, 0.0]}}
     normal: [0.0, 1.0]
     area: 0.584
+  - name: max_speed
+    type: max_speed

@@ -20,7 +20,7 @@ template <int D>
 double dummy_pressure(double pressure_i, double density_i, double distance, const Vec<D>& e_ia,
                       const Vec<D>& gravity, const Vec<D>& boundary_acceleration) {
   return pressure_i +
-         density_i * distance * std::max(0.0, (gravity - boundary_acceleration).dot(e_ia));
+         density_i * distance * (gravity - boundary_acceleration).dot(e_ia);
 }
 
 // Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the

@@ -8,15 +8,19 @@ namespace fluid {
 struct WeaklyCompressibleEos {
   double reference_density;  // rho_0 [kg/m^3]
   double sound_speed;        // c [m/s], chosen as 10 U_max so density varies by about 1 %
+  // p_b [Pa]: a constant added to Eq. 2 for confined flows whose pressure dips below zero
+  // (a vortex core), where negative pressure would make particles clump (tensile
+  // instability). It does not change any pressure gradient. Zero for free-surface flows.
+  double background_pressure = 0.0;
 
-  // Eq. 2: P = c^2 (rho - rho_0).
+  // Eq. 2: P = c^2 (rho - rho_0) (+ p_b).
   double pressure(double density) const {
-    return sound_speed * sound_speed * (density - reference_density);
+    return sound_speed * sound_speed * (density - reference_density) + background_pressure;
   }
 
   // Inverse of Eq. 2, used for the dummy density of wall particles.
   double density(double pressure) const {
-    return reference_density + pressure / (sound_speed * sound_speed);
+    return reference_density + (pressure - background_pressure) / (sound_speed * sound_speed);
   }
 };
 

@@ -21,7 +21,7 @@ std::unique_ptr<FluidBody<D>> read_fluid_body(const sph::SceneNode& node, double
   }
   const double c = has_speed ? artificial_sound_speed(node.get_positive("max_speed"))
                              : node.get_positive("sound_speed");
-  body->eos = WeaklyCompressibleEos{rho0, c};
+  body->eos = WeaklyCompressibleEos{rho0, c, node.get_non_negative_or("background_pressure", 0.0)};
 
   const auto points = sph::lattice_points(*shape, dx);
   if (points.empty()) node.fail_at("shape", "shape holds no particle at this resolution");
@@ -51,6 +51,16 @@ std::unique_ptr<FluidBody<D>> read_fluid_body(const sph::SceneNode& node, double
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double xyz[3] = {points[i][0], points[i][1], D == 3 ? points[i][D - 1] : 0.0};
       for (int k = 0; k < D; ++k) body->velocity[i][k] = formulas[k].evaluate(xyz);
+    }
+  }
+  if (node.has("initial_pressure")) {
+    // The density that gives this pressure through Eq. 2; kept only where density is not
+    // re-initialised by summation (numerics.density_reinitialisation: false).
+    const sph::Expression formula = node.get_expression("initial_pressure", {"x", "y", "z"});
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double xyz[3] = {points[i][0], points[i][1], D == 3 ? points[i][D - 1] : 0.0};
+      body->pressure[i] = formula.evaluate(xyz);
+      body->density[i] = body->eos.density(body->pressure[i]);
     }
   }
   return body;
@@ -174,6 +184,10 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
 
   if (const auto numerics = root.optional_child("numerics")) {
     c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
+    c.system->density_reinitialisation =
+        numerics->get_or<bool>("density_reinitialisation", true);
+    c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);
+    c.system->advection_cfl = numerics->get_in_range_or("advection_cfl", 0.001, 1.0, 0.25);
   }
 
   if (const auto probes = root.optional_child("probes")) {

@@ -23,6 +23,8 @@ class FluidEffect {
   virtual void add_prior_acceleration(FluidSystem<D>& /*system*/) {}
   // Called once per advection step after the density summation.
   virtual void after_density_summation(FluidSystem<D>& /*system*/) {}
+  // Called after every acoustic step, at the new time.
+  virtual void after_acoustic_step(FluidSystem<D>& /*system*/, double /*time*/, double /*dt*/) {}
   // Parameters as run, for summary.json.
   virtual std::map<std::string, double> parameters() const { return {}; }
 };

@@ -13,6 +13,7 @@ const std::map<std::string, FluidEffectFactory<D>>& fluid_effect_registry() {
       {"free_surface", make_free_surface_effect<D>},
       {"viscosity", make_viscosity_effect<D>},
       {"transport_velocity", make_transport_velocity_effect<D>},
+      {"settling", make_settling_effect<D>},
   };
   return registry;
 }

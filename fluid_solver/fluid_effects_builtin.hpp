@@ -14,5 +14,7 @@ std::unique_ptr<FluidEffect<D>> make_viscosity_effect(const sph::SceneNode&, Flu
 template <int D>
 std::unique_ptr<FluidEffect<D>> make_transport_velocity_effect(const sph::SceneNode&,
                                                                FluidSystem<D>&);
+template <int D>
+std::unique_ptr<FluidEffect<D>> make_settling_effect(const sph::SceneNode&, FluidSystem<D>&);
 
 }  // namespace fluid

@@ -78,6 +78,16 @@ class KineticEnergyProbe : public FluidProbe<D> {
   }
 };
 
+// max_speed: the largest particle speed [m/s], the stability monitor (the acoustic step shrinks
+// as it grows).
+template <int D>
+class MaxSpeedProbe : public FluidProbe<D> {
+ public:
+  using FluidProbe<D>::FluidProbe;
+  std::vector<std::string> columns() const override { return {"v"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override { return {system.max_speed()}; }
+};
+
 // point_pressure: Shepard-interpolated fluid pressure at a point.
 template <int D>
 class PointPressureProbe : public FluidProbe<D> {
@@ -109,7 +119,7 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
                                                 const std::vector<std::string>& boundary_names) {
   const std::string name = node.get<std::string>("name");
   const std::string type =
-      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure"});
+      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed"});
   if (type == "front") {
     const int axis = node.get_int_in_range_or("axis", 0, D - 1, 0);
     const double max_height =
@@ -129,6 +139,7 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
   if (type == "point_pressure") {
     return std::make_unique<PointPressureProbe<D>>(name, node.get_vec<D>("point"));
   }
+  if (type == "max_speed") return std::make_unique<MaxSpeedProbe<D>>(name);
   return std::make_unique<KineticEnergyProbe<D>>(name);
 }
 

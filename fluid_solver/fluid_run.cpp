@@ -133,6 +133,7 @@ class FluidRun {
           system.pressure_relaxation(dt);
           system.density_relaxation(dt);
           relaxed += dt;
+          for (auto& effect : case_.effects) effect->after_acoustic_step(system, t + relaxed, dt);
           ++acoustic_steps_;
           last_acoustic_dt_ = dt;
         }
@@ -154,9 +155,9 @@ class FluidRun {
         summary_.json()["end_time"] = t;
         summary_.write();
       }
-      progress.update(t, last_acoustic_dt_, "acoustic");
+      if (options_.progress) progress.update(t, last_acoustic_dt_, "acoustic");
     }
-    progress.finish();
+    if (options_.progress) progress.finish();
     const double wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (!failure && t < t_end - eps) failure = "stopped before the end time";

@@ -112,10 +112,12 @@ void FluidSystem<D>::density_summation() {
       for (auto p = list.begin(i); p < list.end(i); ++p)
         sigma += volume[list.index[p]] * list.kernel_value[p];
     }
-    double rho = rho0 * sigma * inv_sigma0;
-    if (free_surface_density) rho = std::max(rho, rho0);
-    f.density[i] = rho;
-    f.volume[i] = f.mass[i] / rho;
+    if (density_reinitialisation) {
+      double rho = rho0 * sigma * inv_sigma0;
+      if (free_surface_density) rho = std::max(rho, rho0);
+      f.density[i] = rho;
+    }
+    f.volume[i] = f.mass[i] / f.density[i];
   });
 }
 
@@ -226,16 +228,18 @@ double FluidSystem<D>::max_speed() const {
 
 template <int D>
 TimeStepLimit FluidSystem<D>::acoustic_time_step() const {
-  return {0.6 * kernel_.h() / (riemann_.sound_speed() + max_speed()), "acoustic"};
+  return {acoustic_cfl * kernel_.h() / (riemann_.sound_speed() + max_speed()), "acoustic"};
 }
 
 template <int D>
 TimeStepLimit FluidSystem<D>::advection_time_step() const {
   const double h = kernel_.h();
   const double speed = std::max(max_speed(), reference_speed_);
-  TimeStepLimit limit{0.25 * h / speed, "advective"};
+  TimeStepLimit limit{advection_cfl * h / speed, "advective"};
   const double nu = fluid_->dynamic_viscosity / fluid_->eos.reference_density;
-  if (nu > 0.0 && 0.25 * h * h / nu < limit.value) limit = {0.25 * h * h / nu, "viscous"};
+  if (nu > 0.0 && advection_cfl * h * h / nu < limit.value) {
+    limit = {advection_cfl * h * h / nu, "viscous"};
+  }
   return limit;
 }
 

@@ -76,6 +76,11 @@ class FluidSystem {
   std::size_t bytes() const;
 
   int sort_interval = 100;
+  double acoustic_cfl = 0.6;    // seed Eq. 22: 0.6 h / (c + |v|max)
+  double advection_cfl = 0.25;  // seed Eq. 22: 0.25 h / |v|max
+  // Re-initialise density by summation every advection step (true), or integrate the
+  // continuity equation only (false).
+  bool density_reinitialisation = true;
 
  private:
   void sort_fluid_by_cell();
