@@ -32,7 +32,9 @@ class ConstitutiveModel {
   // Recoverable elastic energy per unit reference volume at F with the current state [J/m^3].
   virtual double stored_energy_density(std::size_t i, const Mat<D>& deformation_gradient) const = 0;
 
-  // Effective (equivalent) plastic strain per particle, or nullptr for a purely elastic model.
+  // Whether the model has an effective plastic strain (fracture, Eq. 23, needs one).
+  virtual bool has_plastic_strain() const { return false; }
+  // Effective (equivalent) plastic strain per particle (after allocate_state), or nullptr.
   virtual const std::vector<double>* effective_plastic_strain() const { return nullptr; }
   // Plastic work dissipated so far per unit reference volume, or nullptr [J/m^3].
   virtual const std::vector<double>* plastic_work_density() const { return nullptr; }

@@ -1,6 +1,7 @@
 // Kernel correction matrix B0 (Eq. 9), computed once in the reference configuration.
 #pragma once
 
+#include <Eigen/Eigenvalues>
 #include <vector>
 
 #include "solid_solver/parallel_for.hpp"
@@ -8,11 +9,13 @@
 
 namespace solid {
 
-// Below this determinant of the uncorrected moment matrix a particle has too few neighbours in
-// too few directions (an isolated fragment, a lone row of particles) to define a gradient; its
-// B0 is then zero, which makes its F the identity (Eq. 13) and its stress drop out of Eq. 12.
-// On a full interior lattice the determinant is 1 to a few percent; at a plate corner ~0.2.
-inline constexpr double kMinimumMomentDeterminant = 1e-3;
+// Below this smallest eigenvalue of the (symmetric) uncorrected moment matrix a particle has
+// too little support in some direction to define a gradient (an isolated fragment, a lone row
+// of particles): its B0 is then zero, which makes it stress-free (its P B0 drops out of Eq. 12)
+// and, with fracture, fully damaged. On a full lattice the eigenvalues are ~0.97 inside and
+// ~0.5 on faces, edges and corners; below 0.2 the inverse would amplify the displacement noise
+// of a nearly isolated particle more than fivefold.
+inline constexpr double kMinimumMomentEigenvalue = 0.2;
 
 // Eq. 9: B0_i = ( sum_j V_j (R_j - R_i) (x) grad0_i W_ij )^-1, each pair scaled by its chain
 // weight (all ones unless fracture has broken chains; see fracture_chains.hpp for why B0 is
@@ -27,7 +30,11 @@ Mat<D> correction_matrix(std::size_t i, const ReferenceNeighbours<D>& neighbours
     moment += (w * volume[neighbours.neighbour[k]]) * neighbours.separation[k] *
               neighbours.gradient[k].transpose();
   }
-  if (!(moment.determinant() > kMinimumMomentDeterminant)) return Mat<D>::Zero();
+  // The moment is symmetric for a lattice of pairs (each term is r (x) r scaled); symmetrise
+  // against round-off before asking for its eigenvalues.
+  const Mat<D> symmetric = 0.5 * (moment + moment.transpose());
+  const Eigen::SelfAdjointEigenSolver<Mat<D>> eigen(symmetric, Eigen::EigenvaluesOnly);
+  if (!(eigen.eigenvalues().minCoeff() > kMinimumMomentEigenvalue)) return Mat<D>::Zero();
   return moment.inverse();
 }
 

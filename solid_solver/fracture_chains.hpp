@@ -1,19 +1,25 @@
 // Fracture by virtual chains (Eqs. 23-24, after Islam & Peng 2019).
 //
 // Every reference pair carries a chain factor f_ij in [0, 1] that scales its contribution to
-// F (Eq. 13), B0 (Eq. 9) and the momentum sum (Eq. 24). Particle damage D follows from the
-// effective plastic strain (Eq. 23); a chain takes the damage of its more damaged end,
-// D_ij = max(D_i, D_j), and f_ij = 1 - D_ij can only decrease: chains never heal.
+// F (Eq. 13, rate form), B0 (Eq. 9) and the momentum sum (Eq. 24). Particle damage D follows
+// from the effective plastic strain (Eq. 23). A chain takes the largest damage among its two
+// particles and the particles its segment crosses,
+//   D_ij = max(D_i, D_j, D_k for k whose lattice cell the segment R_i R_j passes through),
+// and f_ij = 1 - D_ij can only decrease: chains never heal.
 //
-// Why max and not the mean of D_i and D_j: with the binary damage of Eq. 23 the mean leaves
-// every chain from an intact particle to a damaged one at f = 1/2, so a band of damaged
-// particles would keep both sides joined forever. With max, a band two particles wide cuts all
-// chains across it (the kernel support is 2.6 dx), and the body separates.
+// Why this rule (the paper does not spell out D_ij): with the mean of D_i and D_j, every chain
+// from an intact particle to a damaged one stays at f = 1/2, so a damaged band would join both
+// sides forever. With max(D_i, D_j) alone, chains of length 2 dx to 2.24 dx jump over a one
+// particle wide damaged band (the kernel support is 2.6 dx) and the body never separates; the
+// crossing term lets a crack one particle wide cut everything that passes through it. "Cell"
+// means the segment passes within dx / 2 of R_k.
 //
-// Why B0 is re-evaluated for particles whose chains change (the paper computes it once):
-// Eq. 13 with some pairs removed but the old B0 no longer reproduces a rigid motion, so a
-// particle beside a crack would feel stress from a mere rotation of its fragment. Re-evaluating
-// B0 with the chain weights keeps first-order consistency on crack faces.
+// Why B0 is re-evaluated for particles whose chains change (the paper computes it once): Eq. 13
+// with some pairs removed but the old B0 no longer reproduces a rigid motion, so a particle
+// beside a crack would feel stress from a mere rotation of its fragment. And why F then follows
+// the rate form: the total form would jump when B0 and the pairs change, and with plasticity
+// that jump, applied to an unchanged plastic strain, creates elastic energy from nothing (a
+// test run gained 100 times the bar's elastic energy in one step).
 #pragma once
 
 #include <cstdint>
@@ -47,8 +53,9 @@ struct ChainCounts {
 template <int D>
 class FractureChains {
  public:
-  FractureChains(const ReferenceNeighbours<D>& neighbours, const FractureParameters& parameters)
-      : neighbours_(&neighbours), parameters_(parameters), factor_(neighbours.entry_count(), 1.0) {}
+  // `reference_positions` and `spacing` locate the particles each chain crosses.
+  FractureChains(const ReferenceNeighbours<D>& neighbours, const FractureParameters& parameters,
+                 const std::vector<Vec<D>>& reference_positions, double spacing);
 
   // Raises particle damage from the current plastic strain (damage never decreases) and lowers
   // chain factors accordingly. Returns the particles whose chains changed (their B0 must be
@@ -67,6 +74,9 @@ class FractureChains {
   const ReferenceNeighbours<D>* neighbours_;
   FractureParameters parameters_;
   std::vector<double> factor_;  // f_ij per neighbour-list entry
+  // Particles whose cell the chain of entry k crosses: crossed_[crossed_offsets_[k] ...].
+  std::vector<std::uint32_t> crossed_offsets_;
+  std::vector<std::uint32_t> crossed_;
 };
 
 }  // namespace solid

@@ -51,6 +51,7 @@ class J2PlasticityModel final : public ConstitutiveModel<D> {
         parameters_{elastic.bulk_modulus, elastic.shear_modulus, yield_stress, hardening_modulus} {}
 
   std::string name() const override { return "j2_plasticity"; }
+  bool has_plastic_strain() const override { return true; }
   const J2Parameters& parameters() const { return parameters_; }
 
   void allocate_state(sph::ParticleStorage<D>& storage) override {

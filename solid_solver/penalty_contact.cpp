@@ -11,6 +11,8 @@ namespace {
 
 template <int D>
 double contact_distance(const SolidBody<D>& a, const SolidBody<D>& b) {
+  // Fragments of one body: half a spacing (see penalty_contact.hpp for why).
+  if (&a == &b) return 0.5 * a.spacing();
   return 0.5 * (a.spacing() + b.spacing());
 }
 

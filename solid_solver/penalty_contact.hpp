@@ -1,14 +1,19 @@
 // Contact between solid bodies and between fragments of one body: a linear penalty.
 //
-// Two particles closer than the contact distance d0 = dx repel each other with
+// Two particles closer than the contact distance d0 repel each other with
 //   f = k (d0 - r) e,   k = stiffness_factor * min(E_a, E_b) * dx^(D-2)
 // (a spring whose stiffness is that of one lattice cell of the softer material, so the contact
 // is about as stiff as the bulk and the bulk's acoustic time step keeps it stable). It only
 // pushes, never pulls, and stores the energy k (d0 - r)^2 / 2, which the energy balance counts.
 //
-// Which pairs are in contact: particles of different contact-enabled bodies, and particles of
-// one body that are not joined by a chain (never were reference neighbours, or their chain is
-// broken). Fragments therefore interact through contact, never through broken chains.
+// Which pairs are in contact: particles of different contact-enabled bodies (d0 = dx), and
+// particles of one body that are not joined by a chain (never were reference neighbours, or
+// their chain is broken), with d0 = dx / 2. Fragments therefore interact through contact, never
+// through broken chains. Why half a spacing within a body: the particles on the two faces of a
+// fresh crack sit where the deformation left them, often closer than dx (a necked bar is ~7 %
+// thinner), and a full-spacing contact would fire at once with a stress of ~0.07 E, far above
+// yield, blowing the crack faces apart. Fragments may thus overlap by up to half a spacing
+// before they repel.
 //
 // Candidate pairs are kept in a Verlet list with a skin of half a spacing, rebuilt when any
 // particle has moved more than half the skin or when chains have broken.

@@ -59,10 +59,11 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
     *velocity_ = setup.initial_velocity;
   }
   if (setup.fracture) {
-    if (!model_->effective_plastic_strain())
+    if (!model_->has_plastic_strain())
       throw std::invalid_argument("body '" + name_ + "': fracture needs a plastic model (model '" +
                                   model_->name() + "' has no plastic strain)");
-    fracture_ = std::make_unique<FractureChains<D>>(neighbours_, *setup.fracture);
+    fracture_ = std::make_unique<FractureChains<D>>(neighbours_, *setup.fracture,
+                                                    *reference_position_, spacing_);
     damage_ = &storage_.add_scalar("damage");
   }
   if (damping_) {
@@ -115,8 +116,15 @@ void SolidBody<D>::compute_stress(double step) {
     const auto& V = *volume_;
     for_each_particle(size(), [&](std::size_t i) {
       const Mat<D>& B = (*correction_)[i];
-      const Mat<D> F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_, B, weight);
-      (*deformation_gradient_)[i] = F;
+      Mat<D>& F = (*deformation_gradient_)[i];
+      if (fracture_) {
+        // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
+        // velocity: between chain events the increment equals that of the total form exactly,
+        // and when chains break F stays continuous (see fracture_chains.hpp).
+        F += step * deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
+      } else {
+        F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_, B, weight);
+      }
       Mat<D> P = model_->first_piola_stress(i, F);
       if (damping_) {
         const Mat<D> rate = deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
@@ -138,17 +146,28 @@ void SolidBody<D>::compute_stress(double step) {
 template <int D>
 bool SolidBody<D>::update_fracture() {
   if (!fracture_) return false;
-  const auto changed = fracture_->update(*model_->effective_plastic_strain(), *damage_);
+  auto changed = fracture_->update(*model_->effective_plastic_strain(), *damage_);
   if (changed.empty()) return false;
   const auto& V = *volume_;
   const ChainFactors weight{fracture_->factors().data()};
-  for (auto i : changed) {
-    const double before = model_->stored_energy_density(i, (*deformation_gradient_)[i]);
-    (*correction_)[i] = correction_matrix<D>(i, neighbours_, V, weight);
-    const Mat<D> F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_,
-                                                    (*correction_)[i], weight);
-    const double after = model_->stored_energy_density(i, F);
-    fracture_release_ += V[i] * (before - after);
+  while (!changed.empty()) {
+    bool isolated_any = false;
+    for (auto i : changed) {
+      // F is continuous across the event (rate form); what changes is whether the particle
+      // still has a gradient. One left without (B0 = 0) carries no stress, so its elastic
+      // energy is released with it, and it counts as fully damaged: otherwise its frozen F
+      // and plastic strain would keep its remaining chains, a bridge across the crack, alive.
+      const bool had_gradient = !(*correction_)[i].isZero();
+      (*correction_)[i] = correction_matrix<D>(i, neighbours_, V, weight);
+      if (had_gradient && (*correction_)[i].isZero())
+        fracture_release_ += V[i] * model_->stored_energy_density(i, (*deformation_gradient_)[i]);
+      if ((*correction_)[i].isZero() && (*damage_)[i] < 1.0) {
+        (*damage_)[i] = 1.0;
+        isolated_any = true;
+      }
+    }
+    changed = isolated_any ? fracture_->update(*model_->effective_plastic_strain(), *damage_)
+                           : std::vector<std::uint32_t>{};
   }
   return true;
 }
@@ -193,7 +212,8 @@ BodyEnergy SolidBody<D>::energy() const {
   const auto& m = *mass_;
   for (std::size_t i = 0; i < size(); ++i) {
     e.kinetic += 0.5 * m[i] * (*velocity_)[i].squaredNorm();
-    e.stored += V[i] * model_->stored_energy_density(i, (*deformation_gradient_)[i]);
+    if (!(*correction_)[i].isZero())
+      e.stored += V[i] * model_->stored_energy_density(i, (*deformation_gradient_)[i]);
     if (gravity_) e.gravity_potential -= m[i] * gravity_->dot((*position_)[i]);
   }
   if (const auto* work = model_->plastic_work_density())

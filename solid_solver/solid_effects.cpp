@@ -28,7 +28,7 @@ void read_fracture(const sph::SceneNode& node, EffectTarget<D>& target) {
   fracture.max_plastic_strain = node.get_positive("max_plastic_strain");
   fracture.damage_onset_strain = node.get_in_range_or(
       "damage_onset_strain", 0.0, fracture.max_plastic_strain, fracture.max_plastic_strain);
-  if (!target.body.model->effective_plastic_strain())
+  if (!target.body.model->has_plastic_strain())
     node.fail("fracture needs a plastic material (Eq. 23 uses the plastic strain), but model '" +
               target.body.model->name() + "' has none; use model: j2_plasticity");
   target.body.fracture = fracture;

@@ -1,6 +1,8 @@
 // Eq. 23 damage, chain breaking and irreversibility.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solid_solver/fracture_chains.hpp"
 #include "solid_test_helpers.hpp"
 
@@ -32,34 +34,71 @@ struct ChainFixture : ::testing::Test {
   ReferenceNeighbours<2> neighbours;
 };
 
-TEST_F(ChainFixture, DamagedParticleBreaksAllItsChainsAndTheyNeverHeal) {
-  FractureChains<2> chains(neighbours, FractureParameters{0.1, 0.1});
+// Chains the segment of which passes within dx/2 of `victim`, strictly between the ends,
+// counted by brute force over all pairs (independent of the class's own bookkeeping).
+std::size_t chains_crossing(const std::vector<Vec<2>>& x, std::uint32_t victim, double dx,
+                            double support) {
+  std::size_t count = 0;
+  for (std::uint32_t a = 0; a < x.size(); ++a)
+    for (std::uint32_t b = a + 1; b < x.size(); ++b) {
+      if (a == victim || b == victim || (x[b] - x[a]).norm() >= support) continue;
+      const Vec<2> segment = x[b] - x[a];
+      const double along = (x[victim] - x[a]).dot(segment) / segment.squaredNorm();
+      if (along <= 0.0 || along >= 1.0) continue;
+      if ((x[victim] - x[a] - along * segment).norm() < 0.5 * dx) ++count;
+    }
+  return count;
+}
+
+TEST_F(ChainFixture, DamagedParticleBreaksItsChainsAndThoseCrossingItAndTheyNeverHeal) {
+  FractureChains<2> chains(neighbours, FractureParameters{0.1, 0.1}, positions, 0.1);
   const std::size_t pairs = neighbours.entry_count() / 2;
   EXPECT_EQ(chains.counts().intact, pairs);
 
   std::vector<double> plastic(positions.size(), 0.0), damage(positions.size(), 0.0);
   const std::uint32_t victim = 15;  // an interior particle of the 10 x 3 lattice
   plastic[victim] = 0.2;
-  const auto changed = chains.update(plastic, damage);
+  chains.update(plastic, damage);
   EXPECT_EQ(damage[victim], 1.0);
-  const std::size_t victim_chains = neighbours.offsets[victim + 1] - neighbours.offsets[victim];
-  EXPECT_EQ(chains.counts().broken, victim_chains);
-  EXPECT_EQ(chains.counts().intact, pairs - victim_chains);
-  // The victim and each of its neighbours had a chain change.
-  EXPECT_EQ(changed.size(), victim_chains + 1);
+  const std::size_t own = neighbours.offsets[victim + 1] - neighbours.offsets[victim];
+  const std::size_t crossing = chains_crossing(positions, victim, 0.1, 0.26);
+  EXPECT_GT(crossing, 0u);
+  EXPECT_EQ(chains.counts().broken, own + crossing);
+  EXPECT_EQ(chains.counts().intact, pairs - own - crossing);
 
   // The plastic strain cannot drop in the model, but even if a field were reset the damage
   // and the chains stay: nothing heals.
   plastic[victim] = 0.0;
   EXPECT_TRUE(chains.update(plastic, damage).empty());
   EXPECT_EQ(damage[victim], 1.0);
-  EXPECT_EQ(chains.counts().broken, victim_chains);
+  EXPECT_EQ(chains.counts().broken, own + crossing);
   for (std::size_t k = neighbours.offsets[victim]; k < neighbours.offsets[victim + 1]; ++k)
     EXPECT_EQ(chains.factors()[k], 0.0);
 }
 
+// A crack one particle wide (the column x = 0.45 of the 10 x 3 lattice) cuts every chain from
+// its left to its right, although chains are up to 2.6 dx long.
+TEST_F(ChainFixture, OneParticleWideCrackSeparatesTheLattice) {
+  FractureChains<2> chains(neighbours, FractureParameters{0.1, 0.1}, positions, 0.1);
+  std::vector<double> plastic(positions.size(), 0.0), damage(positions.size(), 0.0);
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (std::abs(positions[i].x() - 0.45) < 1e-9) plastic[i] = 0.2;
+  chains.update(plastic, damage);
+  std::size_t across = 0, across_intact = 0;
+  for (std::uint32_t i = 0; i < positions.size(); ++i)
+    for (auto k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+      const auto j = neighbours.neighbour[k];
+      if (positions[i].x() < 0.4 && positions[j].x() > 0.5) {
+        ++across;
+        if (chains.factors()[k] > 0.0) ++across_intact;
+      }
+    }
+  EXPECT_GT(across, 0u) << "chains of 2 dx and more must exist across the column";
+  EXPECT_EQ(across_intact, 0u);
+}
+
 TEST_F(ChainFixture, PartialDamageGivesDamagedChainsThatOnlyWeaken) {
-  FractureChains<2> chains(neighbours, FractureParameters{0.2, 0.1});
+  FractureChains<2> chains(neighbours, FractureParameters{0.2, 0.1}, positions, 0.1);
   std::vector<double> plastic(positions.size(), 0.0), damage(positions.size(), 0.0);
   plastic[15] = 0.15;  // D = 0.5
   chains.update(plastic, damage);
@@ -96,7 +135,7 @@ TEST_F(ChainFixture, BrokenChainsDropOutOfTheMomentumSum) {
     for (std::size_t i = 0; i < body.size(); ++i)
       if (positions[i].x() < 0.5) body.velocity()[i] = Vec<2>(-1.0, 0.0);
     body.drift(0.01);
-    body.compute_stress(0.0);
+    body.compute_stress(0.01);  // fracture bodies integrate F in rate form over the step
     body.compute_acceleration();
     double largest = 0.0;
     for (std::size_t i = 0; i < body.size(); ++i)

@@ -1,0 +1,129 @@
+// Oscillating cantilever plate (configs/oscillating_plate.yaml) against linear beam theory,
+// energy conservation without damping, and the effect of the numerical damping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "scene_run_helpers.hpp"
+
+namespace solid {
+namespace {
+
+// omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), kL = 1.875, L = 0.2 (reference/README.md).
+double linear_theory_period() {
+  const double E = 2.0e6, H = 0.02, rho = 1000.0, nu = 0.3975, k = 1.875 / 0.2;
+  const double omega = std::sqrt(E * H * H * std::pow(k, 4) / (12.0 * rho * (1.0 - nu * nu)));
+  return 2.0 * M_PI / omega;
+}
+
+struct PlateRun {
+  double period = NAN;
+  double amplitude = 0.0;
+  nlohmann::json summary;
+  std::map<std::string, std::vector<double>> energy;
+};
+
+PlateRun run_plate(const std::string& name, std::vector<std::string> overrides) {
+  const auto out = testing::run_directory(name);
+  EXPECT_EQ(testing::run_scene("oscillating_plate.yaml", out, overrides), 0);
+  PlateRun run;
+  const auto tip = testing::read_csv(out / "probes" / "tip.csv");
+  int crossings = 0;
+  run.period = testing::period_from_crossings(tip.at("t"), tip.at("uy"), &crossings);
+  EXPECT_GE(crossings, 3) << "need at least a full period of tip motion";
+  for (double u : tip.at("uy")) run.amplitude = std::max(run.amplitude, std::abs(u));
+  run.summary = testing::read_summary(out);
+  run.energy = testing::read_csv(out / "probes" / "energy.csv");
+  return run;
+}
+
+// V_f = 0.01 at H / dx = 14 over 2.2 periods. Measured convergence of the period at this
+// amplitude (undamped): H/dx = 6: 0.2899 s, 10: 0.2694 s, 14: 0.2634 s, 20: 0.2600 s, against
+// the linear 0.2540 s; so H/dx = 14 (2,548 particles) is the coarsest lattice meeting the
+// issue's 5 % (it gives 3.7 %). The remaining error is the lattice's bending stiffness, which
+// halves from H/dx = 10 to 20.
+TEST(OscillatingPlate, SmallAmplitudePeriodWithinFivePercentOfLinearTheory) {
+  const PlateRun run = run_plate("plate_small_amplitude",
+                                 {"parameters.V_f=0.01", "resolution.dx=0.0014285714285714286",
+                                  "time.end=0.56", "time.output_interval=0.28"});
+  const double theory = linear_theory_period();
+  const double error = (run.period - theory) / theory;
+  std::printf("plate V_f=0.01 H/dx=14: period %.4f s, linear theory %.4f s, error %+.2f %%\n",
+              run.period, theory, 100.0 * error);
+  EXPECT_NEAR(theory, 0.254, 0.001);
+  EXPECT_LT(std::abs(error), 0.05);
+  EXPECT_EQ(run.summary["status"], "completed");
+}
+
+// Kinetic plus elastic energy over two periods without damping (effects replaced by an empty
+// map). Velocity Verlet on the variational TLSPH forces (Eqs. 11-13 are the exact gradient of
+// sum_i V_i psi(F_i) because B0 is symmetric) keeps it to ~1e-5 relative; the bound
+// is 2 %. Coarse lattice (H/dx = 6): the property does not depend on resolution.
+TEST(OscillatingPlate, EnergyConservedWithinTwoPercentOverTwoPeriodsWithoutDamping) {
+  const PlateRun run =
+      run_plate("plate_energy", {"solids[0].effects={}", "resolution.dx=0.0033333333333333335",
+                                 "time.end=0.58", "time.output_interval=0.29"});
+  const auto& kinetic = run.energy.at("kinetic");
+  const auto& stored = run.energy.at("stored");
+  const double initial = kinetic.front() + stored.front();
+  ASSERT_GT(initial, 0.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < kinetic.size(); ++k)
+    worst = std::max(worst, std::abs(kinetic[k] + stored[k] - initial) / initial);
+  std::printf("plate undamped: worst |E - E0| / E0 over two periods = %.2e\n", worst);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_EQ(run.energy.at("damping").back(), 0.0);
+  // The elastic energy must really be exchanged, not just sit still: at a quarter period the
+  // kinetic energy has dropped to a few percent of the total.
+  double lowest_kinetic = initial;
+  for (double k : kinetic) lowest_kinetic = std::min(lowest_kinetic, k);
+  EXPECT_LT(lowest_kinetic, 0.1 * initial);
+}
+
+// The Kelvin-Voigt damping (coefficient 0.25, the scene's default) against none, V_f = 0.01,
+// H/dx = 10, two periods. Measured: period +0.001 %, tip amplitude -0.07 %, 1.2 % of the
+// energy dissipated. The dissipated energy comes from the higher modes that the initial
+// velocity (the continuum mode shape, not an exact mode of the lattice) also excites, not from
+// the bending mode. Bounds: period 0.5 % and amplitude 0.5 % (ten times the measured effect,
+// far below "visible"), dissipation under 2 % over two periods.
+TEST(OscillatingPlate, NumericalDampingBarelyTouchesTheBendingMode) {
+  const std::vector<std::string> common = {"parameters.V_f=0.01", "time.end=0.56",
+                                           "time.output_interval=0.28"};
+  auto with = common;
+  const PlateRun damped = run_plate("plate_damped", with);
+  auto without = common;
+  without.push_back("solids[0].effects={}");
+  const PlateRun undamped = run_plate("plate_undamped", without);
+  const double initial = damped.energy.at("kinetic").front() + damped.energy.at("stored").front();
+  const double dissipated = damped.energy.at("damping").back() / initial;
+  const double period_change = (damped.period - undamped.period) / undamped.period;
+  const double amplitude_change = (damped.amplitude - undamped.amplitude) / undamped.amplitude;
+  std::printf(
+      "damping 0.25: period %.5f vs %.5f s (%+.3f %%), amplitude %+.3f %%, "
+      "energy dissipated %.3f %% over two periods\n",
+      damped.period, undamped.period, 100.0 * period_change, 100.0 * amplitude_change,
+      100.0 * dissipated);
+  EXPECT_LT(std::abs(period_change), 0.005);
+  EXPECT_LT(std::abs(amplitude_change), 0.005);
+  EXPECT_GT(dissipated, 0.0);
+  EXPECT_LT(dissipated, 0.02);
+}
+
+// V_f = 0.05 (tip deflection about half the length): reported, not a pass/fail against
+// literature (SPH codes give ~0.275 s). What must hold: the amplitude is five times the small
+// one to within the geometric nonlinearity (< 10 %), and the run stays stable.
+TEST(OscillatingPlate, LargeAmplitudePeriodIsReported) {
+  const PlateRun run =
+      run_plate("plate_large_amplitude", {"time.end=0.56", "time.output_interval=0.28"});
+  const PlateRun small =
+      run_plate("plate_small_same_resolution",
+                {"parameters.V_f=0.01", "time.end=0.56", "time.output_interval=0.28"});
+  std::printf("plate V_f=0.05 H/dx=10: period %.4f s (V_f=0.01: %.4f s), tip amplitude %.4f m\n",
+              run.period, small.period, run.amplitude);
+  EXPECT_EQ(run.summary["status"], "completed");
+  EXPECT_NEAR(run.amplitude / small.amplitude, 5.0, 0.5);
+}
+
+}  // namespace
+}  // namespace solid
