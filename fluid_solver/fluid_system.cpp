@@ -134,6 +134,7 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
   parallel_particles(f.size(), [&](std::size_t i) {
     f.density[i] += f.density_rate[i] * half;
     f.pressure[i] = f.eos.pressure(f.density[i]);
+    f.volume[i] = f.mass[i] / f.density[i];
     f.position[i] += f.velocity[i] * half;
   });
 
@@ -141,17 +142,17 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
     const Vec<D> v_i = f.velocity[i];
-    Vec<D> acc = Vec<D>::Zero();
+    Vec<D> sum = Vec<D>::Zero();
     // Eq. 3, momentum: dv_i/dt = -2 sum_j m_j P* / (rho_i rho_j) grad_i W_ij, and
-    // grad_i W_ij = -dW/dr e_ij with e_ij from i to j.
+    // grad_i W_ij = -dW/dr e_ij with e_ij from i to j; m_j / rho_j = V_j and the common 2/rho_i
+    // is applied once after the sum.
     for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double p_star =
           riemann_.interface_pressure({rho_i, v_i.dot(e), p_i},
                                       {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
-      acc += (2.0 * f.mass[j] * p_star / (rho_i * f.density[j]) *
-              fluid_pairs_.kernel_derivative[p]) * e;
+      sum += (f.volume[j] * p_star * fluid_pairs_.kernel_derivative[p]) * e;
     }
     // Eq. 16 divided by m_i: the boundary particles' dummy states (Eqs. 18-19).
     for (std::size_t b = 0; b < boundaries_.size(); ++b) {
@@ -166,10 +167,10 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
         const Vec<D> v_d = dummy_velocity<D>(v_i, wall.velocity[a]);
         const double p_star =
             boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d, (v_i - v_d).dot(e));
-        acc += (2.0 * wall.volume[a] * p_star / rho_i * list.kernel_derivative[p]) * e;
+        sum += (wall.volume[a] * p_star * list.kernel_derivative[p]) * e;
       }
     }
-    const Vec<D> total = acc + f.prior_acceleration[i];
+    const Vec<D> total = (2.0 / rho_i) * sum + f.prior_acceleration[i];
     f.acceleration[i] = total;
     f.velocity[i] += total * dt;
   });
@@ -193,7 +194,7 @@ void FluidSystem<D>::density_relaxation(double dt) {
       const double u_i = v_i.dot(e);
       const double u_star = riemann_.interface_velocity(
           {rho_i, u_i, p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
-      rate += f.mass[j] / f.density[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
+      rate += f.volume[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
     }
     // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the
     // boundary's own, U* = v_a . e.

@@ -14,19 +14,6 @@ std::size_t NeighbourList<D>::bytes() const {
          direction.capacity() * sizeof(Vec<D>);
 }
 
-namespace {
-
-// Pairs found by one block of targets, copied into the global list afterwards.
-template <int D>
-struct BlockPairs {
-  std::vector<std::uint32_t> count;
-  std::vector<std::uint32_t> index;
-  std::vector<Vec<D>> displacement;
-  std::vector<double> distance;
-};
-
-}  // namespace
-
 template <int D>
 void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,
                           const std::vector<Vec<D>>& sources, const CellGrid<D>& source_grid,
@@ -39,14 +26,17 @@ void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& tar
   // Fixed blocks (not TBB's adaptive split) so that the work layout is reproducible.
   constexpr std::size_t block_size = 256;
   const std::size_t blocks = (n + block_size - 1) / block_size;
-  std::vector<BlockPairs<D>> found(blocks);
+  auto& found = list.scratch;
+  if (found.size() < blocks) found.resize(blocks);
 
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    BlockPairs<D>& out = found[b];
+    auto& out = found[b];
     const std::size_t first = b * block_size;
     const std::size_t last = std::min(n, first + block_size);
     out.count.assign(last - first, 0);
-    out.index.reserve((last - first) * 32);
+    out.index.clear();
+    out.displacement.clear();
+    out.distance.clear();
     for (std::size_t i = first; i < last; ++i) {
       const Vec<D>& xi = targets[i];
       std::uint32_t c = 0;
@@ -81,7 +71,7 @@ void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& tar
   list.direction.resize(pairs);
 
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    const BlockPairs<D>& in = found[b];
+    const auto& in = found[b];
     std::size_t p = block_start[b];
     for (std::size_t k = 0; k < in.index.size(); ++k, ++p) {
       const double r = in.distance[k];

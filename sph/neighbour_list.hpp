@@ -26,6 +26,16 @@ struct NeighbourList {
   std::uint32_t begin(std::size_t i) const { return offsets[i]; }
   std::uint32_t end(std::size_t i) const { return offsets[i + 1]; }
   std::size_t bytes() const;
+
+  // Per-block scratch reused by every rebuild, so a rebuild allocates nothing once the lists
+  // have reached their working size.
+  struct BlockScratch {
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint32_t> index;
+    std::vector<Vec<D>> displacement;
+    std::vector<double> distance;
+  };
+  std::vector<BlockScratch> scratch;
 };
 
 // Finds, for every target position, the sources within the kernel support. When `same_set`
