@@ -45,9 +45,20 @@ template <int D>
 std::vector<std::uint32_t> FractureChains<D>::update(
     const std::vector<double>& effective_plastic_strain, std::vector<double>& damage) {
   const std::size_t n = neighbours_->particle_count();
+  // Chain damage depends only on particle damage, so the chain pass (the expensive one) is
+  // needed only if some particle's damage rose since the last call.
+  std::vector<char> raised(n, 0);
   for_each_particle(n, [&](std::size_t i) {
-    damage[i] = std::max(damage[i], particle_damage(effective_plastic_strain[i], parameters_));
+    const double d = particle_damage(effective_plastic_strain[i], parameters_);
+    if (d > damage[i]) {
+      damage[i] = d;
+      raised[i] = 1;
+    }
   });
+  bool any_raised = externally_raised_;
+  externally_raised_ = false;
+  for (std::size_t i = 0; i < n && !any_raised; ++i) any_raised = raised[i] != 0;
+  if (!any_raised) return {};
   std::vector<char> changed(n, 0);
   for_each_particle(n, [&](std::size_t i) {
     for (std::size_t k = neighbours_->offsets[i]; k < neighbours_->offsets[i + 1]; ++k) {

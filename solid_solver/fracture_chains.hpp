@@ -63,6 +63,10 @@ class FractureChains {
   std::vector<std::uint32_t> update(const std::vector<double>& effective_plastic_strain,
                                     std::vector<double>& damage);
 
+  // Call after raising `damage` by other means than plastic strain (a particle isolated by the
+  // crack), so that the next update() re-evaluates the chains.
+  void mark_damage_raised() { externally_raised_ = true; }
+
   // Breaks the chain i-j outright (both directions); used by tests and for pre-cracks.
   void break_chain(std::uint32_t i, std::uint32_t j);
 
@@ -74,6 +78,7 @@ class FractureChains {
   const ReferenceNeighbours<D>* neighbours_;
   FractureParameters parameters_;
   std::vector<double> factor_;  // f_ij per neighbour-list entry
+  bool externally_raised_ = false;
   // Particles whose cell the chain of entry k crosses: crossed_[crossed_offsets_[k] ...].
   std::vector<std::uint32_t> crossed_offsets_;
   std::vector<std::uint32_t> crossed_;

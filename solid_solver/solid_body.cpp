@@ -166,6 +166,7 @@ bool SolidBody<D>::update_fracture() {
         isolated_any = true;
       }
     }
+    if (isolated_any) fracture_->mark_damage_raised();
     changed = isolated_any ? fracture_->update(*model_->effective_plastic_strain(), *damage_)
                            : std::vector<std::uint32_t>{};
   }

@@ -2,6 +2,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -186,6 +187,20 @@ class SolidRun {
     for (const auto& [body, count] : limiting_bodies_) bodies[body] = count / steps;
     j["time_step_limiting_body"] = bodies;
     j["chains"] = chain_counts();
+    nlohmann::json extremes = nlohmann::json::object();
+    for (const auto& body : system_.bodies()) {
+      nlohmann::json entry = nlohmann::json::object();
+      if (const auto* plastic = body->model().effective_plastic_strain())
+        entry["max_effective_plastic_strain"] =
+            plastic->empty() ? 0.0 : *std::max_element(plastic->begin(), plastic->end());
+      if (body->storage().has_scalar("damage")) {
+        const auto& damage = body->storage().scalar("damage");
+        entry["damaged_particles"] = std::count(damage.begin(), damage.end(), 1.0);
+      }
+      entry["max_speed"] = body->max_speed();
+      extremes[body->name()] = entry;
+    }
+    j["extremes"] = extremes;
     const BodyEnergy e = system_.total_energy();
     j["energy"] = {{"kinetic", e.kinetic},
                    {"stored", e.stored},
