@@ -1,0 +1,154 @@
+// solid_bench: throughput of the TLSPH solver on 1 and 2 threads, memory per particle, the
+// threading overhead on a small body, and the ice beam's accuracy against wall time over
+// loading-time scales. Prints numbers; never asserts on time.
+//
+// Every case runs a real scene through solid_solver's run loop (output included, at the
+// scenes' own intervals) and reads its summary.json, so the numbers are what a user gets.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "solid_solver/parallel_for.hpp"
+#include "solid_solver/solid_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scene_path(const std::string& name) {
+  if (name.find('/') != std::string::npos) return fs::path(FSI_SOURCE_DIR) / name;
+  return fs::path(FSI_SOURCE_DIR) / "configs" / name;
+}
+
+nlohmann::json run(const std::string& scene, const fs::path& out, int threads,
+                   std::vector<std::string> overrides) {
+  fs::remove_all(out);
+  solid::RunOptions options;
+  options.scene = scene_path(scene);
+  options.out = out;
+  options.threads = threads;
+  options.overrides = std::move(overrides);
+  options.progress = false;
+  const int code = solid::run_solid_scene(options);
+  std::ifstream in(out / "summary.json");
+  nlohmann::json summary = nlohmann::json::parse(in);
+  summary["exit_code"] = code;
+  return summary;
+}
+
+std::map<std::string, std::vector<double>> read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::size_t k = 0;
+    for (std::string cell; std::getline(row, cell, ','); ++k)
+      columns[names.at(k)].push_back(std::stod(cell));
+  }
+  return columns;
+}
+
+double particles(const nlohmann::json& summary) {
+  double n = 0.0;
+  for (const auto& [name, count] : summary["particles"].items()) n += count.get<double>();
+  return n;
+}
+
+void throughput(const std::string& label, const std::string& scene,
+                const std::vector<std::string>& overrides, const fs::path& work) {
+  double rate[3] = {0.0, 0.0, 0.0};
+  double bytes = 0.0, n = 0.0;
+  for (int threads : {1, 2}) {
+    const auto summary =
+        run(scene, work / (label + "_" + std::to_string(threads)), threads, overrides);
+    rate[threads] = summary["performance"]["solid_particle_steps_per_second"];
+    bytes = summary["performance"]["storage_bytes_per_particle"];
+    n = particles(summary);
+  }
+  std::printf(
+      "%-34s %7.0f particles  1 thread %6.2f M  2 threads %6.2f M particle-steps/s"
+      "  (x%.2f)  %.0f B/particle fields\n",
+      label.c_str(), n, rate[1] / 1e6, rate[2] / 1e6, rate[2] / rate[1], bytes);
+}
+
+// First time the beam has broken chains: the mid-span deflection and loader force then.
+void ice_beam(double scale, const fs::path& work) {
+  char name[64];
+  std::snprintf(name, sizeof name, "ice_scale_%g", scale);
+  const fs::path out = work / name;
+  char setting[64];
+  std::snprintf(setting, sizeof setting, "parameters.loading_time_scale=%g", scale);
+  const auto summary = run("ice_beam.yaml", out, 2, {setting});
+  const auto midspan = read_csv(out / "probes" / "midspan.csv");
+  const auto chains = read_csv(out / "probes" / "chains.csv");
+  double failure_time = NAN, deflection = NAN, peak_force = 0.0;
+  for (std::size_t k = 0; k < chains.at("t").size(); ++k) {
+    peak_force = std::max(peak_force, midspan.at("fy")[k]);
+    if (chains.at("broken")[k] > 0.0) {
+      failure_time = chains.at("t")[k];
+      deflection = -midspan.at("uy")[k];
+      break;
+    }
+  }
+  std::printf(
+      "ice beam S = %-5g  steps %8.0f  wall %7.1f s  failure at t = %.4f s "
+      "(x S = %.3f s)  deflection %.3f mm  peak loader force %.2f kN/m\n",
+      scale, summary["steps"]["solid"].get<double>(), summary["wall_seconds"].get<double>(),
+      failure_time, failure_time * scale, 1e3 * deflection, peak_force / 1e3);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"solid_bench: TLSPH throughput and ice-beam accuracy against wall time"};
+  std::vector<double> scales = {100, 30, 10};
+  std::string work = (fs::temp_directory_path() / "fsi_solid_bench").string();
+  bool skip_ice = false;
+  std::size_t serial_threshold = solid::loop_policy().serial_threshold;
+  std::size_t grain = solid::loop_policy().grain_size;
+  app.add_option("--serial-threshold", serial_threshold,
+                 "bodies below this many particles run their loops serially")
+      ->capture_default_str();
+  app.add_option("--grain", grain, "particles per parallel chunk")->capture_default_str();
+  app.add_option("--ice-scales", scales, "loading-time scales of the ice beam")
+      ->capture_default_str();
+  app.add_option("--work", work, "scratch output directory")->capture_default_str();
+  app.add_flag("--skip-ice", skip_ice, "throughput only");
+  CLI11_PARSE(app, argc, argv);
+  solid::loop_policy().serial_threshold = serial_threshold;
+  solid::loop_policy().grain_size = grain;
+  std::printf("loop policy: serial below %zu particles, chunks of %zu\n", serial_threshold, grain);
+
+  std::printf("TLSPH throughput (velocity Verlet step, output at the scene intervals)\n");
+  throughput("oscillating plate H/dx=10", "oscillating_plate.yaml", {"time.end=0.2"}, work);
+  throughput("oscillating plate H/dx=20", "oscillating_plate.yaml",
+             {"time.end=0.05", "resolution.dx=0.001"}, work);
+  throughput("notched beam scheme 4, dx 0.423 mm", "notched_beam_scheme4.yaml",
+             {"time.end=0.00005"}, work);
+  // A body as small as the dam-break baffle (0.012 x 0.08 m at dx 2.5 mm: 160 particles).
+  throughput("small body (baffle-sized, 160)", "oscillating_plate.yaml",
+             {"time.end=0.5", "resolution.dx=0.0025",
+              "solids[0].shape={box: {lower: [-0.01, -0.006], upper: [0.07, 0.006]}}",
+              "solids[0].constraints[0].region={box: {lower: [-0.02, -0.01], upper: [0.0, 0.01]}}",
+              "solids[0].initial_velocity.y=0.1*x", "probes[0].point=[0.07, 0.0]"},
+             work);
+  if (!skip_ice) {
+    std::printf(
+        "\nIce beam: loading-time scale S against wall time (Euler-Bernoulli with\n"
+        "sigma_f = 3 MPa: deflection at failure 0.38 mm, force 16.3 kN/m)\n");
+    for (double scale : scales) ice_beam(scale, work);
+  }
+  return 0;
+}
