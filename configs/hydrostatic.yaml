@@ -38,3 +38,8 @@ probes:
     point: [0.2, 0.15]     # half depth: rho g H / 2 = 1471.5 Pa
   - name: energy
     type: kinetic_energy
+  - name: leaked            # particles that got through a wall: must stay 0
+    type: outside
+    region: {box: {lower: [0.0, 0.0], upper: [0.4, 0.5]}}
+  - name: mass
+    type: mass

@@ -18,18 +18,23 @@ const char* axis_name(int axis) { return axis == 0 ? "x" : (axis == 1 ? "y" : "z
 template <int D>
 class FrontProbe : public FluidProbe<D> {
  public:
-  FrontProbe(std::string name, int axis, double max_height, double dx)
-      : FluidProbe<D>(std::move(name)), axis_(axis), max_height_(max_height), dx_(dx) {}
+  FrontProbe(std::string name, int axis, double direction, double max_height, double dx)
+      : FluidProbe<D>(std::move(name)),
+        axis_(axis),
+        direction_(direction),
+        max_height_(max_height),
+        dx_(dx) {}
   std::vector<std::string> columns() const override { return {axis_name(axis_)}; }
   std::vector<double> sample(FluidSystem<D>& system) override {
     double front = std::numeric_limits<double>::lowest();
     for (const auto& x : system.fluid().position)
-      if (x[D - 1] <= max_height_) front = std::max(front, x[axis_]);
-    return {front + 0.5 * dx_};
+      if (x[D - 1] <= max_height_) front = std::max(front, direction_ * x[axis_]);
+    return {direction_ * (front + 0.5 * dx_)};
   }
 
  private:
   int axis_;
+  double direction_;  // +1: the front moving towards +axis, -1: towards -axis
   double max_height_;
   double dx_;
 };
@@ -88,6 +93,37 @@ class MaxSpeedProbe : public FluidProbe<D> {
   std::vector<double> sample(FluidSystem<D>& system) override { return {system.max_speed()}; }
 };
 
+// mass: total fluid mass [kg, or kg/m in 2D] and particle count; constant unless particles are
+// created or removed, so it guards the bookkeeping of every future inflow/outflow effect.
+template <int D>
+class MassProbe : public FluidProbe<D> {
+ public:
+  using FluidProbe<D>::FluidProbe;
+  std::vector<std::string> columns() const override { return {"m", "n"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    const auto& mass = system.fluid().mass;
+    return {std::accumulate(mass.begin(), mass.end(), 0.0), static_cast<double>(mass.size())};
+  }
+};
+
+// outside: the number of fluid particles outside `region` (a leak through a wall shows here).
+template <int D>
+class OutsideProbe : public FluidProbe<D> {
+ public:
+  OutsideProbe(std::string name, sph::ShapePtr<D> region)
+      : FluidProbe<D>(std::move(name)), region_(std::move(region)) {}
+  std::vector<std::string> columns() const override { return {"n"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    double n = 0.0;
+    for (const auto& x : system.fluid().position)
+      if (!region_->contains(x)) n += 1.0;
+    return {n};
+  }
+
+ private:
+  sph::ShapePtr<D> region_;
+};
+
 // point_pressure: Shepard-interpolated fluid pressure at a point.
 template <int D>
 class PointPressureProbe : public FluidProbe<D> {
@@ -119,12 +155,16 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
                                                 const std::vector<std::string>& boundary_names) {
   const std::string name = node.get<std::string>("name");
   const std::string type =
-      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed"});
+      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed", "mass",
+                       "outside"});
   if (type == "front") {
     const int axis = node.get_int_in_range_or("axis", 0, D - 1, 0);
     const double max_height =
         node.get_or<double>("max_height", std::numeric_limits<double>::max());
-    return std::make_unique<FrontProbe<D>>(name, axis, max_height, dx);
+    const std::string direction = node.get_choice_or("direction", {"positive", "negative"},
+                                                     "positive");
+    return std::make_unique<FrontProbe<D>>(name, axis, direction == "positive" ? 1.0 : -1.0,
+                                           max_height, dx);
   }
   if (type == "wall_pressure") {
     const std::string wall = node.get<std::string>("wall");
@@ -140,6 +180,10 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
     return std::make_unique<PointPressureProbe<D>>(name, node.get_vec<D>("point"));
   }
   if (type == "max_speed") return std::make_unique<MaxSpeedProbe<D>>(name);
+  if (type == "mass") return std::make_unique<MassProbe<D>>(name);
+  if (type == "outside") {
+    return std::make_unique<OutsideProbe<D>>(name, sph::parse_shape<D>(node.child("region")));
+  }
   return std::make_unique<KineticEnergyProbe<D>>(name);
 }
 

@@ -8,6 +8,7 @@ function(fsi_test_suite name dir)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FSI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
@@ -23,4 +24,8 @@ if(TARGET solid_core)
 endif()
 if(TARGET coupler_core)
   fsi_test_suite(coupler_tests coupler coupler_core)
+endif()
+# Validation tests run the solver binaries as a user would.
+if(TARGET fluid_tests AND TARGET fluid_solver)
+  add_dependencies(fluid_tests fluid_solver)
 endif()

@@ -1,0 +1,47 @@
+// Taylor-Green vortex at Re = 100: the kinetic-energy decay rate against the exact exp(2 b t).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/run_solver.hpp"
+
+namespace {
+
+using namespace fsi_test;
+
+// Least-squares slope of log E_k over t in [t0, t1].
+double decay_rate(const std::map<std::string, std::vector<double>>& csv, double t0, double t1) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < csv.at("t").size(); ++k) {
+    const double t = csv.at("t")[k];
+    if (t < t0 || t > t1) continue;
+    const double y = std::log(csv.at("ek")[k]);
+    sx += t;
+    sy += y;
+    sxx += t * t;
+    sxy += t * y;
+    ++n;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// dx = 1/64 (4,096 particles). The fit starts at t = 0.1 s, after the start-up transient in
+// which the pressure field, absent from the initial state, builds up. The 5 % of the issue holds
+// here with room: measured 0.6 % at dx = 1/100 and 3.6 % at this resolution; a viscous term
+// with a wrong factor, or lattice tearing at the stagnation points, gives errors of 45 % or more.
+TEST(TaylorGreenValidation, KineticEnergyDecaysAtTheExactRate) {
+  TempDir out("taylor_green");
+  const auto run = run_scene("fluid_solver", config("taylor_green.yaml"), out.path(),
+                             {"resolution.dx=0.015625", "time.output_interval=1.0"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto energy = read_csv(out.path() / "probes" / "energy.csv");
+  const double exact = 2.0 * (-8.0 * std::numbers::pi * std::numbers::pi / 100.0);
+  const double rate = decay_rate(energy, 0.1, 1.0);
+  std::printf("  decay rate %.4f 1/s, exact %.4f 1/s (%+.2f %%)\n", rate, exact,
+              100 * (rate / exact - 1));
+  EXPECT_NEAR(rate / exact, 1.0, 0.05);
+}
+
+}  // namespace

@@ -1,0 +1,109 @@
+// Test support: run a solver binary as a user would and read what it wrote.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fsi_test {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs a shell command, returning its exit code and combined output.
+inline CommandResult run_command(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot start: " + command);
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+inline std::string binary(const std::string& name) { return std::string(FSI_BIN_DIR) + "/" + name; }
+inline std::string config(const std::string& name) {
+  return std::string(FSI_SOURCE_DIR) + "/configs/" + name;
+}
+
+// A fresh directory under the system temp dir, removed when the test ends.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    path_ = std::filesystem::temp_directory_path() /
+            ("fsi_test_" + tag + "_" + std::to_string(::getpid()) + "_" +
+             std::to_string(counter()++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  static int& counter() {
+    static int n = 0;
+    return n;
+  }
+  std::filesystem::path path_;
+};
+
+// Runs `solver --scene SCENE --out DIR --quiet --set ...`.
+inline CommandResult run_scene(const std::string& solver, const std::string& scene,
+                               const std::filesystem::path& out,
+                               const std::vector<std::string>& sets, int threads = 0) {
+  std::ostringstream cmd;
+  cmd << binary(solver) << " --scene " << scene << " --out " << out << " --quiet";
+  if (threads > 0) cmd << " --threads " << threads;
+  for (const auto& s : sets) cmd << " --set '" << s << "'";
+  return run_command(cmd.str());
+}
+
+// A CSV with a header line, as the probes write it: column name -> values.
+inline std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k)
+      columns[names[k]].push_back(std::stod(cell));
+  }
+  return columns;
+}
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Linear interpolation of y(x) on increasing x.
+inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  for (std::size_t k = 1; k < x.size(); ++k) {
+    if (x[k] >= at) {
+      const double w = (at - x[k - 1]) / (x[k] - x[k - 1]);
+      return y[k - 1] + w * (y[k] - y[k - 1]);
+    }
+  }
+  throw std::out_of_range("interpolation point beyond the series");
+}
+
+}  // namespace fsi_test
