@@ -1,0 +1,112 @@
+// Bad scene input: a clear SceneError (file:line:col, what is known) and exit code 2.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "scene_run_helpers.hpp"
+#include "solid_solver/solid_scene.hpp"
+#include "sph/scene_node.hpp"
+
+namespace solid {
+namespace {
+
+const char* kBase = R"(scene: bad
+dimension: 2
+time: {end: 0.01, output_interval: 0.005}
+resolution: {dx: 0.01}
+domain: {lower: [-1, -1], upper: [1, 1]}
+solids:
+  - name: block
+    shape: {box: {lower: [0, 0], upper: [0.1, 0.05]}}
+    material: MATERIAL
+    effects: EFFECTS
+)";
+
+std::string scene_text(const std::string& material, const std::string& effects) {
+  std::string text = kBase;
+  text.replace(text.find("MATERIAL"), 8, material);
+  text.replace(text.find("EFFECTS"), 7, effects);
+  return text;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    const auto document = sph::SceneDocument::from_string(text, "bad.yaml");
+    read_solid_scene<2>(document.root());
+    document.check_all_consumed();
+  } catch (const sph::SceneError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const std::string kElastic =
+    "{model: linear_elastic, density: 1000, youngs_modulus: 1.0e6, poisson_ratio: 0.3}";
+
+TEST(SceneErrors, ValidSceneReads) {
+  EXPECT_EQ(error_of(scene_text(kElastic, "{damping: {}}")), "");
+}
+
+TEST(SceneErrors, UnknownEffectListsKnownOnes) {
+  const std::string message = error_of(scene_text(kElastic, "{viscoelasticity: {}}"));
+  EXPECT_NE(message.find("bad.yaml:10"), std::string::npos) << message;
+  EXPECT_NE(message.find("viscoelasticity"), std::string::npos) << message;
+  for (const char* known : {"contact", "damping", "fracture", "gravity"})
+    EXPECT_NE(message.find(known), std::string::npos) << message;
+}
+
+TEST(SceneErrors, FractureOnAnElasticBodyIsRejected) {
+  const std::string message =
+      error_of(scene_text(kElastic, "{fracture: {max_plastic_strain: 0.1}}"));
+  EXPECT_NE(message.find("plastic"), std::string::npos) << message;
+  EXPECT_NE(message.find("bad.yaml:10"), std::string::npos) << message;
+}
+
+TEST(SceneErrors, UnknownModelListsKnownOnes) {
+  const std::string message = error_of(
+      scene_text("{model: hooke, density: 1000, youngs_modulus: 1.0e6, poisson_ratio: 0.3}", "{}"));
+  EXPECT_NE(message.find("hooke"), std::string::npos) << message;
+  EXPECT_NE(message.find("neo_hookean"), std::string::npos) << message;
+  EXPECT_NE(message.find("j2_plasticity"), std::string::npos) << message;
+}
+
+TEST(SceneErrors, PoissonRatioOutOfRange) {
+  const std::string message = error_of(scene_text(
+      "{model: linear_elastic, density: 1000, youngs_modulus: 1.0e6, poisson_ratio: 0.5}", "{}"));
+  EXPECT_NE(message.find("poisson_ratio"), std::string::npos) << message;
+}
+
+TEST(SceneErrors, MisspeltKeyIsReported) {
+  std::string text = scene_text(kElastic, "{}");
+  text += "    initial_velocty: {x: \"1\"}\n";
+  const std::string message = error_of(text);
+  EXPECT_NE(message.find("initial_velocty"), std::string::npos) << message;
+}
+
+TEST(SceneErrors, ProbePointAwayFromItsBody) {
+  std::string text = scene_text(kElastic, "{}");
+  text += "probes:\n  - {name: p, type: displacement, body: block, point: [0.9, 0.9]}\n";
+  const std::string message = error_of(text);
+  EXPECT_NE(message.find("no particle"), std::string::npos) << message;
+}
+
+// The executable itself: a scene error is a message on stderr and exit code 2.
+TEST(SceneErrors, SolverExitsWithCodeTwo) {
+  const auto dir = testing::run_directory("scene_error_exit");
+  std::filesystem::create_directories(dir);
+  const auto scene = dir / "bad.yaml";
+  std::ofstream(scene) << scene_text(kElastic, "{viscoelasticity: {}}");
+  const std::string command = std::string(FSI_BIN_DIR) + "/solid_solver --quiet --scene " +
+                              scene.string() + " --out " + (dir / "out").string() + " 2> " +
+                              (dir / "stderr.txt").string();
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err(dir / "stderr.txt");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("unknown effect 'viscoelasticity'"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace solid
