@@ -56,7 +56,7 @@ TEST_P(SceneErrorTest, IsRejectedWithLocationAndExitCode2) {
 INSTANTIATE_TEST_SUITE_P(
     FluidScenes, SceneErrorTest,
     ::testing::Values(
-        BadScene{"unknown_key", "walls:", "wals:", "scene.yaml:13:1: unknown key 'wals'"},
+        BadScene{"unknown_key", "walls:", "wals:", "scene.yaml:13:1: wals: unknown key 'wals'"},
         BadScene{"misspelt_required_key", "density: 1000.0", "densty: 1000.0",
                  "missing required key 'density' (is 'densty' a misspelling of it?)"},
         BadScene{"wrong_type", "density: 1000.0", "density: heavy",
