@@ -13,14 +13,21 @@ using sph::Vec;
 
 // Eq. 18: pressure of the dummy state of boundary particle a seen from fluid particle i,
 //   p_a^d = p_i + rho_i max(0, (g - dv_a/dt) . n) (r_ia . n).
-// The normal n is taken along the pair direction e_ia (from i to a). For a flat wall this is
-// the same expression; for a wall of any orientation it gives the exact hydrostatic difference
-// rho g . (r_a - r_i), and it needs no normal at corners, where a normal is ill defined.
+// Two departures, both for the hydrostatic balance next to walls that are not horizontal:
+// the projection is taken along the pair itself, p_a^d = p_i + rho_i (g - dv_a/dt) . (r_a - r_i),
+// the exact hydrostatic difference for any wall orientation and with no normal needed at
+// corners; and the max(0, .) that keeps a wall from pulling on the fluid is applied to the
+// resulting pressure instead (p_a^d >= p_floor, the EoS's zero gauge pressure). With the clamp on
+// the projection, a side wall's particles above a fluid particle took p_i instead of the lower
+// hydrostatic value and pushed the water next to the wall upwards, driving a spurious
+// circulation of 5-8 % of sqrt(g H) in a tank at rest.
 template <int D>
 double dummy_pressure(double pressure_i, double density_i, double distance, const Vec<D>& e_ia,
-                      const Vec<D>& gravity, const Vec<D>& boundary_acceleration) {
-  return pressure_i +
-         density_i * distance * (gravity - boundary_acceleration).dot(e_ia);
+                      const Vec<D>& gravity, const Vec<D>& boundary_acceleration,
+                      double pressure_floor) {
+  const double extrapolated =
+      pressure_i + density_i * distance * (gravity - boundary_acceleration).dot(e_ia);
+  return std::max(extrapolated, pressure_floor);
 }
 
 // Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the

@@ -138,6 +138,7 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     f.position[i] += f.velocity[i] * half;
   });
 
+  const double p_floor = f.eos.background_pressure;
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
@@ -162,7 +163,7 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
         const std::uint32_t a = list.index[p];
         const Vec<D>& e = list.direction[p];
         const double p_d = dummy_pressure<D>(p_i, rho_i, list.distance[p], e, gravity,
-                                             wall.acceleration[a]);
+                                             wall.acceleration[a], p_floor);
         const double rho_d = f.eos.density(p_d);
         const Vec<D> v_d = dummy_velocity<D>(v_i, wall.velocity[a]);
         const double p_star =
@@ -257,6 +258,7 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
   sph::build_neighbour_list(reverse, wall.position, f.position, fluid_grid_, kernel_, box_, false);
   const double h = kernel_.h();
   const double eta = f.dynamic_viscosity;
+  const double p_floor = f.eos.background_pressure;
   parallel_particles(wall.size(), [&](std::size_t a) {
     Vec<D> force = Vec<D>::Zero();
     double weighted_pressure = 0.0;
@@ -267,7 +269,7 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
       const double rho_i = f.density[i];
       const double p_i = f.pressure[i];
       const double p_d = dummy_pressure<D>(p_i, rho_i, reverse.distance[p], e_ia, gravity,
-                                           wall.acceleration[a]);
+                                           wall.acceleration[a], p_floor);
       const double rho_d = f.eos.density(p_d);
       const Vec<D> v_d = dummy_velocity<D>(f.velocity[i], wall.velocity[a]);
       const double p_star = boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d,

@@ -59,15 +59,18 @@ TEST(BoundaryInteraction, DummyPressureIsHydrostaticAlongThePair) {
   const Eigen::Vector2d still = Eigen::Vector2d::Zero();
   // Wall particle 0.01 m straight below: p_d = p_i + rho g r (Eq. 18).
   const Eigen::Vector2d down(0.0, -1.0);
-  EXPECT_NEAR(fluid::dummy_pressure<2>(500.0, 1000.0, 0.01, down, g, still), 500.0 + 98.1, 1e-9);
+  EXPECT_NEAR(fluid::dummy_pressure<2>(500.0, 1000.0, 0.01, down, g, still, 0.0), 500.0 + 98.1,
+              1e-9);
   // Diagonal pair: the exact hydrostatic difference rho g . (r_a - r_i).
   const Eigen::Vector2d diagonal = Eigen::Vector2d(1.0, -1.0).normalized();
-  EXPECT_NEAR(fluid::dummy_pressure<2>(0.0, 1000.0, 0.02, diagonal, g, still),
+  EXPECT_NEAR(fluid::dummy_pressure<2>(0.0, 1000.0, 0.02, diagonal, g, still, 0.0),
               1000.0 * 9.81 * 0.02 / std::sqrt(2.0), 1e-9);
-  // Wall above the fluid: no suction, the dummy takes the fluid's pressure.
-  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, -down, g, still), 300.0);
+  // Wall particle above: the hydrostatic value, lower by rho g r = 98.1 Pa ...
+  EXPECT_NEAR(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, -down, g, still, 0.0), 201.9, 1e-9);
+  // ... but never below the zero of gauge pressure: a wall does not pull on the fluid.
+  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(50.0, 1000.0, 0.01, -down, g, still, 0.0), 0.0);
   // A wall accelerating downwards at g is in free fall: no hydrostatic increment.
-  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, down, g, g), 300.0);
+  EXPECT_DOUBLE_EQ(fluid::dummy_pressure<2>(300.0, 1000.0, 0.01, down, g, g, 0.0), 300.0);
 }
 
 TEST(BoundaryInteraction, DummyVelocityAveragesToTheWallVelocity) {
