@@ -32,6 +32,11 @@ probes:
     type: front
     axis: 0
     max_height: 0.02     # m: the front on the floor, not spray above it
+    reference:           # drawn in the plot: T = t sqrt(2 g / a), Z = x / a, a = 0.146 m
+      file: reference/dambreak_front_martin_moyce_1952.csv
+      columns: [T, Z]
+      scale: [11.592, 6.8493]
+      series: series
   - name: floor_pressure
     type: wall_pressure
     wall: tank

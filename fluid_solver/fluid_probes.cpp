@@ -154,6 +154,8 @@ template <int D>
 std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, double dx,
                                                 const std::vector<std::string>& boundary_names) {
   const std::string name = node.get<std::string>("name");
+  // Published data to draw with this probe; read by scripts/plot_probes.py, not by the solver.
+  if (node.has("reference")) node.child("reference").accept_subtree();
   const std::string type =
       node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed", "mass",
                        "outside"});
