@@ -1,0 +1,36 @@
+// Protocol helpers shared by the participant client and the broker: the version constant,
+// message names for logs, structural validation and conversions between the Protobuf messages
+// and the plain types of coupling_types.hpp. Internal: solvers never include this.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "coupler/coupling_types.hpp"
+#include "fsi/v1/fsi.pb.h"
+
+namespace coupler::wire {
+
+inline constexpr std::uint32_t kProtocolVersion = fsi::v1::PROTOCOL_VERSION_CURRENT;
+
+// "proposal", "kinematics", ... ; "empty" when no body is set.
+const char* body_name(const fsi::v1::Envelope& envelope);
+
+// Array lengths consistent with the point count and dimension, every number finite. Returns the
+// problem ("positions has 5 values, expected 2 * 3 = 6") or nothing. Knows no physics.
+std::optional<std::string> check(const fsi::v1::InterfaceKinematics& kinematics);
+std::optional<std::string> check(const fsi::v1::InterfaceLoads& loads);
+
+Grant from_proto(const fsi::v1::StepGrant& grant);
+RunParameters from_proto(const fsi::v1::RunParameters& parameters);
+void to_proto(const RunParameters& parameters, fsi::v1::RunParameters& out);
+void to_proto(const Kinematics& kinematics, fsi::v1::InterfaceKinematics& out);
+void to_proto(const Loads& loads, fsi::v1::InterfaceLoads& out);
+Kinematics from_proto(const fsi::v1::InterfaceKinematics& kinematics);
+Loads from_proto(const fsi::v1::InterfaceLoads& loads);
+
+// Up to `limit` bytes of `bytes` as printable text with \xNN escapes, for error messages.
+std::string printable_prefix(std::string_view bytes, std::size_t limit = 32);
+
+}  // namespace coupler::wire
