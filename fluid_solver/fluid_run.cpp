@@ -135,6 +135,7 @@ class FluidRun {
           relaxed += dt;
           for (auto& effect : case_.effects) effect->after_acoustic_step(system, t + relaxed, dt);
           ++acoustic_steps_;
+          pair_visits_ += 2 * pairs_per_step_;  // pressure and density relaxation
           last_acoustic_dt_ = dt;
         }
       }
@@ -248,7 +249,7 @@ class FluidRun {
     j["performance"] = {
         {"fluid_particle_steps_per_second", wall_seconds > 0 ? particle_steps / wall_seconds : 0.0},
         {"pair_interactions_per_second",
-         wall_seconds > 0 ? 2.0 * pairs_per_step_ * acoustic_steps_ / wall_seconds : 0.0},
+         wall_seconds > 0 ? static_cast<double>(pair_visits_) / wall_seconds : 0.0},
         {"neighbour_search_share", wall_seconds > 0 ? search / wall_seconds : 0.0},
         {"solver_bytes_per_particle", system.bytes() / fluid_n},
         {"peak_rss_bytes", sph::peak_resident_bytes()}};
@@ -270,6 +271,7 @@ class FluidRun {
   std::int64_t advection_steps_ = 0;
   std::int64_t acoustic_steps_ = 0;
   std::size_t pairs_per_step_ = 0;
+  std::int64_t pair_visits_ = 0;  // pair evaluations in the acoustic steps
   double last_acoustic_dt_ = 0.0;
   int output_index_ = 0;
 };
