@@ -21,7 +21,8 @@ if(COORDINATOR_SOURCES)
   add_library(coupler_coordinator STATIC ${COORDINATOR_SOURCES})
   target_link_libraries(coupler_coordinator PUBLIC coupler_broker sph yaml-cpp spdlog::spdlog)
   target_compile_definitions(coupler_coordinator PRIVATE
-    FSI_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_probes.py")
+    FSI_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_probes.py"
+    FSI_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
   add_executable(fsi fsi_main.cpp)
   target_link_libraries(fsi PRIVATE coupler_coordinator CLI11::CLI11)
 endif()

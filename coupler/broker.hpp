@@ -64,6 +64,9 @@ class Broker {
 
   const std::string& endpoint() const;
 
+  // Whether `role` has sent Finished. For the tick callback (same thread as run()).
+  bool has_finished(const std::string& role) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -46,8 +46,8 @@ inline double boundary_interface_pressure(const LowDissipationRiemannSolver& rie
                                           double pressure_i, double density_i,
                                           double pressure_dummy, double density_dummy,
                                           double velocity_jump) {
-  const double average = (pressure_i * density_dummy + pressure_dummy * density_i) /
-                         (density_i + density_dummy);
+  const double average =
+      (pressure_i * density_dummy + pressure_dummy * density_i) / (density_i + density_dummy);
   const double rho_bar = 0.5 * (density_i + density_dummy);
   return average +
          0.5 * riemann.limiter(velocity_jump) * rho_bar * riemann.sound_speed() * velocity_jump;

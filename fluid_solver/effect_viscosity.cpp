@@ -29,9 +29,9 @@ class ViscosityEffect : public FluidEffect<D> {
         // Eq. 17 form between fluid particles: force / m_i = sum_j V_j term / rho_i.
         for (auto p = pairs.begin(i); p < pairs.end(i); ++p) {
           const std::uint32_t j = pairs.index[p];
-          acc += f.volume[j] * viscous_pair_term<D>(eta_, Vec<D>(f.velocity[i] - f.velocity[j]),
-                                                    pairs.distance[p], h,
-                                                    pairs.kernel_derivative[p]);
+          acc +=
+              f.volume[j] * viscous_pair_term<D>(eta_, Vec<D>(f.velocity[i] - f.velocity[j]),
+                                                 pairs.distance[p], h, pairs.kernel_derivative[p]);
         }
         for (std::size_t b = 0; b < system.boundaries().size(); ++b) {
           const BoundaryBody<D>& wall = *system.boundaries()[b];

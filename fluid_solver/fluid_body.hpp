@@ -65,7 +65,7 @@ struct BoundaryBody {
   std::vector<Vec<D>>& normal;        // unit normal pointing into the fluid
   std::vector<Vec<D>>& force;         // fluid force on each particle (Eqs. 20-21), when asked
   std::vector<double>& volume;
-  std::vector<double>& pressure;      // Shepard average of the dummy pressures (output only)
+  std::vector<double>& pressure;  // Shepard average of the dummy pressures (output only)
   bool moving = false;
 };
 

@@ -156,9 +156,8 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
   auto body = read_fluid_body<D>(fluids[0], dx, fluid_shape);
   sph::check_inside_domain(*fluid_shape, c.domain, fluids[0].child("shape"));
 
-  const double reference_speed = fluids[0].has("max_speed")
-                                     ? fluids[0].get_positive("max_speed")
-                                     : body->eos.sound_speed / 10.0;
+  const double reference_speed = fluids[0].has("max_speed") ? fluids[0].get_positive("max_speed")
+                                                            : body->eos.sound_speed / 10.0;
   sph::Kernel<D> kernel(c.resolution.kernel, c.resolution.smoothing_length());
   c.system = std::make_unique<FluidSystem<D>>(std::move(body), dx, kernel, reference_speed,
                                               c.domain.periodic);
@@ -184,8 +183,7 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
 
   if (const auto numerics = root.optional_child("numerics")) {
     c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
-    c.system->density_reinitialisation =
-        numerics->get_or<bool>("density_reinitialisation", true);
+    c.system->density_reinitialisation = numerics->get_or<bool>("density_reinitialisation", true);
     c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);
     c.system->advection_cfl = numerics->get_in_range_or("advection_cfl", 0.001, 1.0, 0.25);
   }

@@ -40,9 +40,9 @@ std::vector<std::unique_ptr<FluidEffect<D>>> build_fluid_effects(const sph::Scen
 
 template const std::map<std::string, FluidEffectFactory<2>>& fluid_effect_registry<2>();
 template const std::map<std::string, FluidEffectFactory<3>>& fluid_effect_registry<3>();
-template std::vector<std::unique_ptr<FluidEffect<2>>> build_fluid_effects<2>(
-    const sph::SceneNode&, FluidSystem<2>&);
-template std::vector<std::unique_ptr<FluidEffect<3>>> build_fluid_effects<3>(
-    const sph::SceneNode&, FluidSystem<3>&);
+template std::vector<std::unique_ptr<FluidEffect<2>>> build_fluid_effects<2>(const sph::SceneNode&,
+                                                                             FluidSystem<2>&);
+template std::vector<std::unique_ptr<FluidEffect<3>>> build_fluid_effects<3>(const sph::SceneNode&,
+                                                                             FluidSystem<3>&);
 
 }  // namespace fluid

@@ -9,7 +9,9 @@ namespace fluid {
 
 namespace {
 
-const char* axis_name(int axis) { return axis == 0 ? "x" : (axis == 1 ? "y" : "z"); }
+const char* axis_name(int axis) {
+  return axis == 0 ? "x" : (axis == 1 ? "y" : "z");
+}
 
 // front: the leading edge of the fluid along an axis, among particles below `max_height` (on
 // the last axis). A particle's centre sits dx/2 inside the fluid it represents, so the edge is
@@ -136,8 +138,8 @@ class PointPressureProbe : public FluidProbe<D> {
     double weighted = 0.0;
     double weight = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) {
-      const double w = system.kernel().value(
-          system.periodic_box().displacement(point_, f.position[i]).norm());
+      const double w =
+          system.kernel().value(system.periodic_box().displacement(point_, f.position[i]).norm());
       weighted += w * f.volume[i] * f.pressure[i];
       weight += w * f.volume[i];
     }
@@ -157,14 +159,13 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
   // Published data to draw with this probe; read by scripts/plot_probes.py, not by the solver.
   if (node.has("reference")) node.child("reference").accept_subtree();
   const std::string type =
-      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed", "mass",
-                       "outside"});
+      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure",
+                               "max_speed", "mass", "outside"});
   if (type == "front") {
     const int axis = node.get_int_in_range_or("axis", 0, D - 1, 0);
-    const double max_height =
-        node.get_or<double>("max_height", std::numeric_limits<double>::max());
-    const std::string direction = node.get_choice_or("direction", {"positive", "negative"},
-                                                     "positive");
+    const double max_height = node.get_or<double>("max_height", std::numeric_limits<double>::max());
+    const std::string direction =
+        node.get_choice_or("direction", {"positive", "negative"}, "positive");
     return std::make_unique<FrontProbe<D>>(name, axis, direction == "positive" ? 1.0 : -1.0,
                                            max_height, dx);
   }

@@ -1,9 +1,9 @@
 #include "fluid_solver/fluid_run.hpp"
 
 #include <spdlog/spdlog.h>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <atomic>
@@ -30,7 +30,9 @@ namespace fluid {
 namespace {
 
 std::atomic<bool> interrupted{false};
-extern "C" void on_signal(int) { interrupted = true; }
+extern "C" void on_signal(int) {
+  interrupted = true;
+}
 
 // Failure of the numerical state: the first particle with a non-finite value or outside the
 // domain on a non-periodic axis. Checked every advection step; cheap next to a pair loop.
@@ -42,8 +44,8 @@ std::optional<std::string> find_unhealthy_particle(const FluidCase<D>& c) {
       tbb::blocked_range<std::size_t>(0, f.size(), 4096), f.size(),
       [&](const auto& r, std::size_t first) {
         for (std::size_t i = r.begin(); i != r.end() && i < first; ++i) {
-          bool ok = std::isfinite(f.density[i]) && f.velocity[i].allFinite() &&
-                    f.position[i].allFinite();
+          bool ok =
+              std::isfinite(f.density[i]) && f.velocity[i].allFinite() && f.position[i].allFinite();
           for (int k = 0; k < D && ok; ++k) {
             if (c.domain.periodic.periodic[k]) continue;
             ok = f.position[i][k] >= bounds.lower[k] && f.position[i][k] <= bounds.upper[k];
@@ -118,8 +120,7 @@ class FluidRun {
         break;
       }
       TimeStepLimit advection = system.advection_time_step();
-      const double next_stop =
-          std::min({t_end, next_output * output_dt, next_probe * probe_dt});
+      const double next_stop = std::min({t_end, next_output * output_dt, next_probe * probe_dt});
       if (t + advection.value >= next_stop - eps) advection = {next_stop - t, "output"};
       ++limiter_counts_[advection.criterion];
 
@@ -231,7 +232,8 @@ class FluidRun {
     j["effects"] = effects;
   }
 
-  void write_final_summary(double t, double wall_seconds, const std::optional<std::string>& failure) {
+  void write_final_summary(double t, double wall_seconds,
+                           const std::optional<std::string>& failure) {
     auto& j = summary_.json();
     const FluidSystem<D>& system = *case_.system;
     const double fluid_n = static_cast<double>(system.fluid().size());

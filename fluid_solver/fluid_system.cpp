@@ -47,8 +47,7 @@ double lattice_number_density(const sph::Kernel<D>& kernel, double dx) {
 
 template <int D>
 FluidSystem<D>::FluidSystem(std::unique_ptr<FluidBody<D>> fluid, double particle_spacing,
-                            sph::Kernel<D> kernel, double reference_speed,
-                            sph::PeriodicBox<D> box)
+                            sph::Kernel<D> kernel, double reference_speed, sph::PeriodicBox<D> box)
     : fluid_(std::move(fluid)),
       dx_(particle_spacing),
       kernel_(kernel),
@@ -82,8 +81,7 @@ void FluidSystem<D>::update_configuration() {
   ++configurations_;
 
   fluid_grid_.build(f.position, kernel_.support(), box_);
-  sph::build_neighbour_list(fluid_pairs_, f.position, f.position, fluid_grid_, kernel_, box_,
-                            true);
+  sph::build_neighbour_list(fluid_pairs_, f.position, f.position, fluid_grid_, kernel_, box_, true);
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     BoundaryBody<D>& wall = *boundaries_[b];
     if (wall.moving || !boundary_grid_built_[b]) {
@@ -150,9 +148,8 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
-      const double p_star =
-          riemann_.interface_pressure({rho_i, v_i.dot(e), p_i},
-                                      {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      const double p_star = riemann_.interface_pressure(
+          {rho_i, v_i.dot(e), p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
       sum += (f.volume[j] * p_star * fluid_pairs_.kernel_derivative[p]) * e;
     }
     // Eq. 16 divided by m_i: the boundary particles' dummy states (Eqs. 18-19).
@@ -279,9 +276,9 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
       force -= (2.0 * volumes * p_star * reverse.kernel_derivative[p]) * e_ia;
       // Eq. 21 with v_a^d the mirror of v_i about v_a: v_a^d - v_i = 2 (v_a - v_i).
       if (eta > 0.0) {
-        force += volumes * viscous_pair_term<D>(eta, Vec<D>(v_d - f.velocity[i]),
-                                                reverse.distance[p], h,
-                                                reverse.kernel_derivative[p]);
+        force +=
+            volumes * viscous_pair_term<D>(eta, Vec<D>(v_d - f.velocity[i]), reverse.distance[p], h,
+                                           reverse.kernel_derivative[p]);
       }
       weighted_pressure += p_d * reverse.kernel_value[p];
       weight += reverse.kernel_value[p];

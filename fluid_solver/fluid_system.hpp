@@ -24,8 +24,8 @@ struct TimeStepLimit {
 template <int D>
 class FluidSystem {
  public:
-  FluidSystem(std::unique_ptr<FluidBody<D>> fluid, double particle_spacing,
-              sph::Kernel<D> kernel, double reference_speed, sph::PeriodicBox<D> box);
+  FluidSystem(std::unique_ptr<FluidBody<D>> fluid, double particle_spacing, sph::Kernel<D> kernel,
+              double reference_speed, sph::PeriodicBox<D> box);
 
   FluidBody<D>& fluid() { return *fluid_; }
   const FluidBody<D>& fluid() const { return *fluid_; }

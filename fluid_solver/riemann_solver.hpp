@@ -17,7 +17,8 @@ struct RiemannState {
 
 class LowDissipationRiemannSolver {
  public:
-  explicit LowDissipationRiemannSolver(double sound_speed) : c_(sound_speed), inv_c_(1.0 / sound_speed) {}
+  explicit LowDissipationRiemannSolver(double sound_speed)
+      : c_(sound_speed), inv_c_(1.0 / sound_speed) {}
 
   // Limiter beta = min(3 max(U_L - U_R, 0) / c, 1): no dissipation in expansion, full acoustic
   // dissipation only for strong compression (Zhang et al. 2017a, Eq. 20 there).

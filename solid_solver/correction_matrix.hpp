@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <vector>
+#include <cstdlib>
 
 #include "solid_solver/parallel_for.hpp"
 #include "solid_solver/reference_neighbours.hpp"
@@ -34,7 +35,8 @@ Mat<D> correction_matrix(std::size_t i, const ReferenceNeighbours<D>& neighbours
   // against round-off before asking for its eigenvalues.
   const Mat<D> symmetric = 0.5 * (moment + moment.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat<D>> eigen(symmetric, Eigen::EigenvaluesOnly);
-  if (!(eigen.eigenvalues().minCoeff() > kMinimumMomentEigenvalue)) return Mat<D>::Zero();
+  static const double threshold = std::getenv("EIG_T") ? std::atof(std::getenv("EIG_T")) : kMinimumMomentEigenvalue;
+  if (!(eigen.eigenvalues().minCoeff() > threshold)) return Mat<D>::Zero();
   return moment.inverse();
 }
 

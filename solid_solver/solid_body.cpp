@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "solid_solver/correction_matrix.hpp"
 #include "solid_solver/deformation_gradient.hpp"
 #include "solid_solver/momentum.hpp"
@@ -80,7 +82,30 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
   with_chain_weight([&](const auto& weight) {
     compute_correction_matrices<D>(neighbours_, *volume_, weight, *correction_);
   });
+  update_largest_correction(nullptr);
+  initial_largest_correction_ = largest_correction_;
   apply_constraints();
+}
+
+template <int D>
+void SolidBody<D>::update_largest_correction(const std::vector<std::uint32_t>* changed) {
+  auto largest_of = [&](std::size_t i) {
+    const Mat<D>& B = (*correction_)[i];
+    if (B.isZero()) return 0.0;
+    const Mat<D> symmetric = 0.5 * (B + B.transpose());
+    return Eigen::SelfAdjointEigenSolver<Mat<D>>(symmetric, Eigen::EigenvaluesOnly)
+        .eigenvalues()
+        .maxCoeff();
+  };
+  if (!changed) {
+    largest_correction_ = 0.0;
+    for (std::size_t i = 0; i < size(); ++i)
+      largest_correction_ = std::max(largest_correction_, largest_of(i));
+    if (largest_correction_ == 0.0) largest_correction_ = 1.0;
+    return;
+  }
+  // Chains only weaken, so after an event only the changed particles can raise the maximum.
+  for (auto i : *changed) largest_correction_ = std::max(largest_correction_, largest_of(i));
 }
 
 template <int D>
@@ -166,6 +191,7 @@ bool SolidBody<D>::update_fracture() {
         isolated_any = true;
       }
     }
+    update_largest_correction(&changed);
     if (isolated_any) fracture_->mark_damage_raised();
     changed = isolated_any ? fracture_->update(*model_->effective_plastic_strain(), *damage_)
                            : std::vector<std::uint32_t>{};
@@ -202,8 +228,11 @@ template <int D>
 SolidTimeStep SolidBody<D>::time_step() const {
   double a2 = 0.0;
   for (const auto& a : *acceleration_) a2 = std::max(a2, a.squaredNorm());
-  return solid_time_step(kernel_.h(), wave_speed_, max_speed(), std::sqrt(a2),
-                         damping_viscosity_ / density_);
+  // Grown corrections stiffen the elastic response by sqrt(growth) and the viscous one by the
+  // growth itself (B0 enters both the rate and the force).
+  const double stiffening = correction_stiffening();
+  return solid_time_step(kernel_.h(), wave_speed_ * stiffening, max_speed(), std::sqrt(a2),
+                         damping_viscosity_ / density_ * stiffening * stiffening);
 }
 
 template <int D>

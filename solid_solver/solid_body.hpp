@@ -67,6 +67,10 @@ class SolidBody {
   double smoothing_length() const { return kernel_.h(); }
   double density() const { return density_; }
   double wave_speed() const { return wave_speed_; }
+  // Acoustic stiffening by corrections grown since the start (1 without fracture).
+  double correction_stiffening() const {
+    return std::sqrt(std::max(1.0, largest_correction_ / initial_largest_correction_));
+  }
 
   std::vector<Vec<D>>& position() { return *position_; }
   const std::vector<Vec<D>>& position() const { return *position_; }
@@ -123,6 +127,12 @@ class SolidBody {
   std::vector<VelocityConstraint<D>> constraints_;
   std::vector<char> constrained_;
   double wave_speed_;
+  // Largest eigenvalue of any B0 now, and at the start. A particle whose B0 grew (a crack face
+  // with a thin support) responds stiffer, by sqrt of the growth; the acoustic step shrinks by
+  // the same factor so that such particles stay stable.
+  double largest_correction_ = 1.0;
+  double initial_largest_correction_ = 1.0;
+  void update_largest_correction(const std::vector<std::uint32_t>* changed);
 
   std::vector<Vec<D>>* position_;
   std::vector<Vec<D>>* reference_position_;

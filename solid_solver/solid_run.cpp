@@ -198,6 +198,7 @@ class SolidRun {
         entry["damaged_particles"] = std::count(damage.begin(), damage.end(), 1.0);
       }
       entry["max_speed"] = body->max_speed();
+      entry["correction_stiffening"] = body->correction_stiffening();
       extremes[body->name()] = entry;
     }
     j["extremes"] = extremes;

@@ -64,7 +64,8 @@ void CellGrid<D>::build(const std::vector<Vec<D>>& positions, double min_cell_si
     cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
   std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    sorted_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template class CellGrid<2>;

@@ -16,8 +16,7 @@ class CellGrid {
  public:
   // Bins `positions` into cells of at least `min_cell_size`. Non-periodic axes span the
   // particles' bounding box; periodic axes span the periodic box exactly.
-  void build(const std::vector<Vec<D>>& positions, double min_cell_size,
-             const PeriodicBox<D>& box);
+  void build(const std::vector<Vec<D>>& positions, double min_cell_size, const PeriodicBox<D>& box);
 
   // Particle indices ordered by cell; `cell_begin(c)..cell_end(c)` index into it.
   const std::vector<std::uint32_t>& sorted() const { return sorted_; }
@@ -29,12 +28,14 @@ class CellGrid {
   void for_each_candidate(const Vec<D>& x, Visit&& visit) const {
     std::array<int, D> centre;
     for (int k = 0; k < D; ++k) centre[k] = axis_cell(x[k], k);
+    // Cells are numbered with axis 0 fastest, so the three cells of a row along axis 0 hold
+    // one contiguous run of sorted particles: one range per row instead of one per cell.
     std::array<int, D> offset;
     offset.fill(-1);
     while (true) {
       bool skip = false;
-      std::int64_t cell = 0;
-      for (int k = D - 1; k >= 0; --k) {
+      std::int64_t row = 0;
+      for (int k = D - 1; k >= 1; --k) {
         int c = centre[k] + offset[k];
         if (periodic_[k]) {
           c = (c + counts_[k]) % counts_[k];
@@ -42,13 +43,22 @@ class CellGrid {
           skip = true;
           break;
         }
-        cell = cell * counts_[k] + c;
+        row = row * counts_[k] + c;
       }
       if (!skip) {
-        const std::uint32_t end = cell_start_[cell + 1];
-        for (std::uint32_t s = cell_start_[cell]; s < end; ++s) visit(sorted_[s]);
+        row *= counts_[0];
+        if (periodic_[0]) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::int64_t cell = row + (centre[0] + dx + counts_[0]) % counts_[0];
+            visit_range(cell_start_[cell], cell_start_[cell + 1], visit);
+          }
+        } else {
+          const int first = centre[0] > 0 ? centre[0] - 1 : 0;
+          const int last = centre[0] + 1 < counts_[0] ? centre[0] + 1 : counts_[0] - 1;
+          visit_range(cell_start_[row + first], cell_start_[row + last + 1], visit);
+        }
       }
-      int k = 0;
+      int k = 1;
       while (k < D && offset[k] == 1) offset[k++] = -1;
       if (k == D) break;
       ++offset[k];
@@ -58,6 +68,11 @@ class CellGrid {
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
  private:
+  template <class Visit>
+  void visit_range(std::uint32_t begin, std::uint32_t end, Visit& visit) const {
+    for (std::uint32_t s = begin; s < end; ++s) visit(sorted_[s]);
+  }
+
   int axis_cell(double coordinate, int k) const {
     int c = static_cast<int>((coordinate - lower_[k]) * inverse_size_[k]);
     if (periodic_[k]) return ((c % counts_[k]) + counts_[k]) % counts_[k];

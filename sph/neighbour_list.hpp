@@ -19,7 +19,7 @@ struct NeighbourList {
   std::vector<double> distance;        // |x_j - x_i|
   std::vector<double> kernel_value;    // W(r_ij)
   std::vector<double> kernel_derivative;  // dW/dr (r_ij), <= 0
-  std::vector<Vec<D>> direction;       // e_ij = (x_j - x_i) / r_ij, unit vector from i to j
+  std::vector<Vec<D>> direction;          // e_ij = (x_j - x_i) / r_ij, unit vector from i to j
 
   std::size_t targets() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pairs() const { return index.size(); }

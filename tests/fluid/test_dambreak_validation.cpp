@@ -55,8 +55,8 @@ TEST(DamBreakValidation, SurgeFrontAgreesWithMartinMoyce) {
   for (const auto& point : reference) {
     const double z = interpolate(T, Z, point.T);
     const double error = (z - point.Z) / point.Z;
-    std::printf("  T = %.3f: Z = %.3f, Martin & Moyce %.3f, error %+.1f %%\n", point.T, z,
-                point.Z, 100 * error);
+    std::printf("  T = %.3f: Z = %.3f, Martin & Moyce %.3f, error %+.1f %%\n", point.T, z, point.Z,
+                100 * error);
     EXPECT_LT(std::abs(error), 0.20) << "at T = " << point.T;
     EXPECT_GT(error, 0.0) << "front behind the experiment at T = " << point.T;
     sum += std::abs(error);

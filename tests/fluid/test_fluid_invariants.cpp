@@ -17,8 +17,8 @@ using namespace fsi_test;
 // the two by two orders of magnitude.
 TEST(FluidInvariants, SymmetricSceneStaysSymmetric) {
   TempDir out("symmetry");
-  const auto run = run_scene("fluid_solver", config("symmetric_collapse.yaml"), out.path(),
-                             {"time.end=0.1"});
+  const auto run =
+      run_scene("fluid_solver", config("symmetric_collapse.yaml"), out.path(), {"time.end=0.1"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto right = read_csv(out.path() / "probes" / "right_front.csv");
   const auto left = read_csv(out.path() / "probes" / "left_front.csv");
@@ -41,7 +41,8 @@ TEST(FluidInvariants, RunsAreBitIdenticalAcrossRunsAndThreadCounts) {
   ASSERT_EQ(run_scene("fluid_solver", config("dambreak.yaml"), a.path(), sets, 2).exit_code, 0);
   ASSERT_EQ(run_scene("fluid_solver", config("dambreak.yaml"), b.path(), sets, 2).exit_code, 0);
   ASSERT_EQ(run_scene("fluid_solver", config("dambreak.yaml"), c.path(), sets, 1).exit_code, 0);
-  for (const char* file : {"probes/front.csv", "probes/floor_pressure.csv", "vtk/water_00003.vtp"}) {
+  for (const char* file :
+       {"probes/front.csv", "probes/floor_pressure.csv", "vtk/water_00003.vtp"}) {
     const std::string first = read_text(a.path() / file);
     ASSERT_FALSE(first.empty()) << file;
     EXPECT_EQ(first, read_text(b.path() / file)) << file << " differs between two runs";

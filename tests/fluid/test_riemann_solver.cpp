@@ -88,8 +88,7 @@ TEST(BoundaryInteraction, InterfacePressureWeightsByDensity) {
               (100.0 * 1001.0 + 300.0 * 1000.0) / 2001.0, 1e-12);
   // Approaching the wall adds the limited acoustic dissipation.
   EXPECT_GT(fluid::boundary_interface_pressure(solver, 0.0, 1000.0, 0.0, 1000.0, 1.0), 0.0);
-  EXPECT_DOUBLE_EQ(fluid::boundary_interface_pressure(solver, 0.0, 1000.0, 0.0, 1000.0, -1.0),
-                   0.0);
+  EXPECT_DOUBLE_EQ(fluid::boundary_interface_pressure(solver, 0.0, 1000.0, 0.0, 1000.0, -1.0), 0.0);
 }
 
 }  // namespace

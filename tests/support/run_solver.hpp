@@ -32,7 +32,9 @@ inline CommandResult run_command(const std::string& command) {
   return result;
 }
 
-inline std::string binary(const std::string& name) { return std::string(FSI_BIN_DIR) + "/" + name; }
+inline std::string binary(const std::string& name) {
+  return std::string(FSI_BIN_DIR) + "/" + name;
+}
 inline std::string config(const std::string& name) {
   return std::string(FSI_SOURCE_DIR) + "/configs/" + name;
 }
@@ -41,9 +43,9 @@ inline std::string config(const std::string& name) {
 class TempDir {
  public:
   explicit TempDir(const std::string& tag) {
-    path_ = std::filesystem::temp_directory_path() /
-            ("fsi_test_" + tag + "_" + std::to_string(::getpid()) + "_" +
-             std::to_string(counter()++));
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("fsi_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
