@@ -3,27 +3,33 @@
 
 #include <Eigen/Eigenvalues>
 #include <vector>
-#include <cstdlib>
 
 #include "solid_solver/parallel_for.hpp"
 #include "solid_solver/reference_neighbours.hpp"
 
 namespace solid {
 
-// Below this smallest eigenvalue of the (symmetric) uncorrected moment matrix a particle has
-// too little support in some direction to define a gradient (an isolated fragment, a lone row
-// of particles): its B0 is then zero, which makes it stress-free (its P B0 drops out of Eq. 12)
-// and, with fracture, fully damaged. On a full lattice the eigenvalues are ~0.97 inside and
-// ~0.5 on faces, edges and corners; below 0.2 the inverse would amplify the displacement noise
-// of a nearly isolated particle more than fivefold.
-inline constexpr double kMinimumMomentEigenvalue = 0.2;
+// Below a smallest eigenvalue of the (symmetric) uncorrected moment matrix a particle has too
+// little support in some direction to define a gradient: its B0 is then zero, which makes it
+// stress-free (its P B0 drops out of Eq. 12) and, with fracture, fully damaged.
+//
+// In the reference configuration only truly degenerate supports are refused: on a full lattice
+// the eigenvalues are ~0.97 inside, ~0.5 on faces and ~0.3 at corners, all of which work.
+inline constexpr double kInitialMinimumEigenvalue = 0.05;
+// When chains break (re-evaluation), the bar is higher. Measured on the full-resolution notched
+// beam (scheme 4): at 0.2, crack-tip particles keeping 5 of 12 chains (B0 eigenvalue 4.4)
+// oscillate unstably at the normal time step and inject energy; 0.35 (B0 at most 2.9) runs
+// stable; 0.5 isolates the faces of every fresh crack at once. A particle reduced below 0.35 by
+// a crack is part of the crack.
+inline constexpr double kFractureMinimumEigenvalue = 0.35;
 
 // Eq. 9: B0_i = ( sum_j V_j (R_j - R_i) (x) grad0_i W_ij )^-1, each pair scaled by its chain
 // weight (all ones unless fracture has broken chains; see fracture_chains.hpp for why B0 is
 // re-evaluated for the particles whose chains change).
 template <int D, class Weight>
 Mat<D> correction_matrix(std::size_t i, const ReferenceNeighbours<D>& neighbours,
-                         const std::vector<double>& volume, const Weight& weight) {
+                         const std::vector<double>& volume, const Weight& weight,
+                         double minimum_eigenvalue = kInitialMinimumEigenvalue) {
   Mat<D> moment = Mat<D>::Zero();
   for (std::size_t k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
     const double w = weight(k);
@@ -35,8 +41,7 @@ Mat<D> correction_matrix(std::size_t i, const ReferenceNeighbours<D>& neighbours
   // against round-off before asking for its eigenvalues.
   const Mat<D> symmetric = 0.5 * (moment + moment.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat<D>> eigen(symmetric, Eigen::EigenvaluesOnly);
-  static const double threshold = std::getenv("EIG_T") ? std::atof(std::getenv("EIG_T")) : kMinimumMomentEigenvalue;
-  if (!(eigen.eigenvalues().minCoeff() > threshold)) return Mat<D>::Zero();
+  if (!(eigen.eigenvalues().minCoeff() > minimum_eigenvalue)) return Mat<D>::Zero();
   return moment.inverse();
 }
 

@@ -1,10 +1,9 @@
 #include "solid_solver/solid_body.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
 
 #include "solid_solver/correction_matrix.hpp"
 #include "solid_solver/deformation_gradient.hpp"
@@ -183,7 +182,8 @@ bool SolidBody<D>::update_fracture() {
       // energy is released with it, and it counts as fully damaged: otherwise its frozen F
       // and plastic strain would keep its remaining chains, a bridge across the crack, alive.
       const bool had_gradient = !(*correction_)[i].isZero();
-      (*correction_)[i] = correction_matrix<D>(i, neighbours_, V, weight);
+      (*correction_)[i] =
+          correction_matrix<D>(i, neighbours_, V, weight, kFractureMinimumEigenvalue);
       if (had_gradient && (*correction_)[i].isZero())
         fracture_release_ += V[i] * model_->stored_energy_density(i, (*deformation_gradient_)[i]);
       if ((*correction_)[i].isZero() && (*damage_)[i] < 1.0) {
