@@ -532,4 +532,9 @@ const std::string& Broker::endpoint() const {
   return impl_->config.endpoint;
 }
 
+bool Broker::has_finished(const std::string& role) const {
+  const auto it = impl_->peers.find(role);
+  return it != impl_->peers.end() && it->second.finished;
+}
+
 }  // namespace coupler

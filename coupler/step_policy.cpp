@@ -98,27 +98,29 @@ WindowGrant StepPolicy::next(const std::vector<RoleProposal>& proposals) {
   bool is_end = false;
   const double target = next_landing_time(is_output, is_end);
   const double remaining = target - time_;
-  if (remaining <= limit) {
+  // Rounding of the accumulated clock can leave a gap a few ulps above the limit; that gap is
+  // landed on (with dt capped at the limit) rather than split into two half windows.
+  const double landing_slack = limit * (1.0 + 1e-9);
+  if (remaining <= landing_slack) {
     // Land exactly; `end` is the target itself, not time_ + dt, so no rounding drift.
     grant.end = target;
     grant.is_output_time = is_output;
     grant.is_final = is_end;
-    if (remaining < limit) {
+    if (remaining < limit * (1.0 - 1e-9)) {
       limited_by = is_end ? "end_time" : "output_time";
       criterion.clear();
     }
-  } else if (remaining < 2.0 * limit) {
-    // Two equal halves instead of a full step and a sliver: same number of windows, no
-    // needlessly tiny step before the landing.
+  } else if (remaining < 1.5 * limit) {
+    // Two equal halves instead of a full step and a sliver of less than half a step: same
+    // number of windows, no needlessly tiny step before the landing.
     grant.end = time_ + 0.5 * remaining;
     limited_by = is_end ? "end_time" : "output_time";
     criterion.clear();
   } else {
     grant.end = time_ + limit;
   }
-  grant.dt = grant.end - grant.start;
-  // The subtraction can round above the limit by an ulp; the grant must never exceed it.
-  if (grant.dt > limit) grant.dt = limit;
+  // The grant never exceeds the limit, even where end - start rounds above it by an ulp.
+  grant.dt = std::min(grant.end - grant.start, limit);
 
   grant.solid_substeps = 1;
   if (config_.scheme == Scheme::subcycled) {

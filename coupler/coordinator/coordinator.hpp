@@ -1,0 +1,30 @@
+// `fsi run` and `fsi check`: what the coordinator does with a scene.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coupler {
+
+struct RunRequest {
+  std::filesystem::path scene;
+  std::filesystem::path out;
+  std::vector<std::string> overrides;  // --set key.path=value, passed on to every solver
+  std::optional<int> threads;          // --threads N, passed on to every solver
+  std::string fluid_cmd;               // empty: BIN_DIR/fluid_solver
+  std::string solid_cmd;               // empty: BIN_DIR/solid_solver
+  std::filesystem::path bin_dir;       // where the default solvers live (next to fsi)
+  bool progress = true;
+  bool plots = true;
+};
+
+// Exit codes: 0 completed, 1 failed or aborted (a solver failed, a deadline passed, a signal),
+// 2 bad input (scene, command line).
+int run_scene(const RunRequest& request);
+
+// Validates the coordinator's keys, then runs each needed solver with `--check`. Same exit codes.
+int check_scene(const RunRequest& request);
+
+}  // namespace coupler

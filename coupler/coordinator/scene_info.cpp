@@ -1,0 +1,79 @@
+#include "coupler/coordinator/scene_info.hpp"
+
+#include "sph/scene_node.hpp"
+
+namespace coupler {
+
+namespace {
+
+bool non_empty_list(const sph::SceneNode& root, const char* key) {
+  const auto node = root.optional_child(key);
+  if (!node || node->is_null()) return false;
+  if (!node->is_sequence()) node->fail("expected a list of bodies");
+  return node->size() > 0;
+}
+
+}  // namespace
+
+SceneInfo read_scene_info(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides) {
+  const sph::SceneDocument doc = sph::SceneDocument::load(file, overrides);
+  const sph::SceneNode root = doc.root();
+  SceneInfo info;
+  info.file = file;
+  info.name = root.get_or("scene", file.stem().string().c_str());
+  const sph::SceneNode time = root.child("time");
+  info.end_time = time.get_positive("end");
+  info.output_interval = time.get_non_negative_or("output_interval", 0.0);
+  info.has_fluids = non_empty_list(root, "fluids");
+  info.has_solids = non_empty_list(root, "solids");
+  if (!info.has_fluids && !info.has_solids) {
+    root.fail("the scene has no bodies: give a non-empty `fluids:` or `solids:` list");
+  }
+  if (const auto c = root.optional_child("coupling")) {
+    CouplingSettings& s = info.coupling;
+    s.scheme = c->get_choice_or("scheme", {"lockstep", "subcycled"}, "lockstep");
+    s.piggyback = c->get_or("piggyback", true);
+    if (c->has("max_window")) s.max_window = c->get_positive("max_window");
+    s.heartbeat_interval =
+        c->get_in_range_or("heartbeat_interval", 0.01, 60.0, s.heartbeat_interval);
+    s.liveness_timeout = c->get_in_range_or("liveness_timeout", 0.1, 3600.0, s.liveness_timeout);
+    s.window_timeout = c->get_in_range_or("window_timeout", 0.1, 1e6, s.window_timeout);
+    s.registration_timeout =
+        c->get_in_range_or("registration_timeout", 0.1, 3600.0, s.registration_timeout);
+    if (s.liveness_timeout < 2.0 * s.heartbeat_interval) {
+      c->fail_at("liveness_timeout", "must be at least twice coupling.heartbeat_interval");
+    }
+  }
+  if (const auto probes = root.optional_child("probes"); probes && probes->is_sequence()) {
+    for (const sph::SceneNode& probe : probes->items()) {
+      const auto ref = probe.is_map() ? probe.optional_child("reference") : std::nullopt;
+      if (!ref || !ref->is_map()) continue;
+      const std::string path = ref->get<std::string>("file");
+      // A missing reference costs the overlay, not the run.
+      (find_reference_root(file, path).empty() ? info.missing_references : info.reference_files)
+          .push_back(path);
+    }
+  }
+  return info;
+}
+
+std::filesystem::path find_reference_root(const std::filesystem::path& scene,
+                                          const std::string& reference) {
+  namespace fs = std::filesystem;
+  const fs::path ref(reference);
+  std::vector<fs::path> roots = {fs::absolute(scene).parent_path()};
+#ifdef FSI_SOURCE_ROOT
+  roots.emplace_back(FSI_SOURCE_ROOT);
+  roots.push_back(fs::path(FSI_SOURCE_ROOT).parent_path() / "shared");
+#endif
+  roots.push_back(fs::current_path());
+  roots.push_back(fs::current_path().parent_path() / "shared");
+  for (const fs::path& root : roots) {
+    std::error_code ec;
+    if (ref.is_absolute() ? fs::exists(ref, ec) : fs::exists(root / ref, ec)) return root;
+  }
+  return {};
+}
+
+}  // namespace coupler

@@ -1,0 +1,55 @@
+// The few scene keys the coordinator reads itself; everything else belongs to the solvers.
+//
+//   scene: NAME                       time: {end: s, output_interval: s}
+//   fluids: [...]  solids: [...]      (only whether each list is present and non-empty)
+//   coupling:
+//     scheme: lockstep | subcycled    (default lockstep: the seed paper's single step)
+//     piggyback: true                 (proposals and grants ride on the data messages)
+//     max_window: s                   (optional cap on the window)
+//     heartbeat_interval: 0.5         liveness_timeout: 5   (wall s)
+//     window_timeout: 120             registration_timeout: 60   (wall s)
+//   probes[].reference.file           (looked up; drawn by scripts/plot_probes.py)
+//
+// Other keys under `coupling` (e.g. the fluid's `window: acoustic|advection`) are left to the
+// solvers. --set overrides apply here as in the solvers.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coupler {
+
+struct CouplingSettings {
+  std::string scheme = "lockstep";
+  bool piggyback = true;
+  std::optional<double> max_window;
+  double heartbeat_interval = 0.5;
+  double liveness_timeout = 5.0;
+  double window_timeout = 120.0;
+  double registration_timeout = 60.0;
+};
+
+struct SceneInfo {
+  std::filesystem::path file;
+  std::string name;
+  double end_time = 0.0;
+  double output_interval = 0.0;
+  bool has_fluids = false;
+  bool has_solids = false;
+  CouplingSettings coupling;
+  std::vector<std::string> reference_files;     // as written in the scene, found
+  std::vector<std::string> missing_references;  // named but not found: plotted without them
+};
+
+// Throws sph::SceneError (file:line:column, key path) for what the coordinator cannot use.
+SceneInfo read_scene_info(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides);
+
+// Where `reference` (a probe's reference.file) exists: next to the scene, in the source tree,
+// or in the shared folder beside it. Empty if nowhere.
+std::filesystem::path find_reference_root(const std::filesystem::path& scene,
+                                          const std::string& reference);
+
+}  // namespace coupler

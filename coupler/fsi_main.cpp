@@ -1,0 +1,63 @@
+// fsi: the coordinator. `fsi run` drives a scene (coupled through the broker, or one solver
+// alone), `fsi check` validates one.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+
+#include "coupler/coordinator/coordinator.hpp"
+
+namespace {
+
+// The directory of this executable: the default solvers are installed next to it.
+std::filesystem::path own_directory(const char* argv0) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) return self.parent_path();
+  return std::filesystem::absolute(argv0).parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fsi: partitioned SPH fluid-structure co-simulation coordinator"};
+  app.require_subcommand(1);
+  coupler::RunRequest request;
+  request.bin_dir = own_directory(argv[0]);
+  int threads = -1;
+  bool quiet = false;
+  bool no_plots = false;
+
+  auto add_common = [&](CLI::App* sub) {
+    sub->add_option("scene", request.scene, "scene file (YAML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("--set", request.overrides,
+                    "override a scene value: key.path=value (repeatable, passed to the solvers)");
+    sub->add_option("--fluid-cmd", request.fluid_cmd,
+                    "fluid participant command (default: fluid_solver next to fsi)");
+    sub->add_option("--solid-cmd", request.solid_cmd,
+                    "solid participant command (default: solid_solver next to fsi)");
+  };
+  CLI::App* run = app.add_subcommand("run", "run a scene to its end time");
+  add_common(run);
+  run->add_option("--out", request.out, "output directory")->required();
+  run->add_option("--threads", threads, "worker threads per solver (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--quiet", quiet, "no progress line");
+  run->add_flag("--no-plots", no_plots, "do not draw the probe plots");
+  CLI::App* check = app.add_subcommand("check", "validate a scene without running it");
+  add_common(check);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (threads >= 0) request.threads = threads;
+  request.progress = !quiet;
+  request.plots = !no_plots;
+  if (run->parsed()) return coupler::run_scene(request);
+  return coupler::check_scene(request);
+}
