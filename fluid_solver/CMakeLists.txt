@@ -4,7 +4,7 @@ if(NOT FLUID_SOURCES)
   return()
 endif()
 add_library(fluid_core STATIC ${FLUID_SOURCES})
-target_link_libraries(fluid_core PUBLIC sph)
+target_link_libraries(fluid_core PUBLIC sph coupler_participant)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(fluid_solver main.cpp)

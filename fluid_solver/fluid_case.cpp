@@ -148,7 +148,11 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
 
   // Sections that belong to the other solver are validated there.
   if (root.has("solids")) root.child("solids").accept_subtree();
-  if (root.has("coupling")) root.child("coupling").accept_subtree();
+  if (const auto coupling = root.optional_child("coupling")) {
+    // The fluid reads the window; the coordinator validates the rest of the section.
+    c.coupling_window = coupling->get_choice_or("window", {"acoustic", "advection"}, "advection");
+    coupling->accept_subtree();
+  }
 
   const auto fluids = root.child("fluids").items();
   if (fluids.size() != 1) root.fail_at("fluids", "exactly one fluid body is supported");

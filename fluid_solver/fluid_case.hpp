@@ -22,6 +22,7 @@ struct FluidCase {
   std::unique_ptr<FluidSystem<D>> system;
   std::vector<std::unique_ptr<FluidEffect<D>>> effects;
   std::vector<std::unique_ptr<FluidProbe<D>>> probes;
+  std::string coupling_window = "advection";  // coupling.window: acoustic | advection
 };
 
 // Reads and validates the whole scene (every key must be known: check_all_consumed), then

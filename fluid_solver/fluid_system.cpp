@@ -249,43 +249,54 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
   while (b < boundaries_.size() && boundaries_[b].get() != &wall) ++b;
   if (b == boundaries_.size()) throw std::logic_error("boundary not part of this fluid system");
 
-  // Reverse list: for each boundary particle, its fluid neighbours, so that every force is
-  // summed by one thread in a fixed order (deterministic, no atomics).
-  sph::NeighbourList<D> reverse;
-  sph::build_neighbour_list(reverse, wall.position, f.position, fluid_grid_, kernel_, box_, false);
+  // The same pairs the fluid's momentum equation used, so that the load on the boundary is the
+  // exact reaction of the boundary's force on the fluid (momentum is conserved across the
+  // interface). Per-pair values are computed in parallel over fluid particles, then gathered
+  // per boundary particle in a fixed order (deterministic, no atomics).
+  const auto& list = boundary_pairs_[b];
+  pair_force_.resize(list.pairs());
+  pair_pressure_.resize(list.pairs());
   const double h = kernel_.h();
   const double eta = f.dynamic_viscosity;
   const double p_floor = f.eos.background_pressure;
-  parallel_particles(wall.size(), [&](std::size_t a) {
-    Vec<D> force = Vec<D>::Zero();
-    double weighted_pressure = 0.0;
-    double weight = 0.0;
-    for (auto p = reverse.begin(a); p < reverse.end(a); ++p) {
-      const std::uint32_t i = reverse.index[p];
-      const Vec<D> e_ia = -reverse.direction[p];  // from fluid particle i to boundary particle a
-      const double rho_i = f.density[i];
-      const double p_i = f.pressure[i];
-      const double p_d = dummy_pressure<D>(p_i, rho_i, reverse.distance[p], e_ia, gravity,
+  parallel_particles(f.size(), [&](std::size_t i) {
+    const double rho_i = f.density[i];
+    const double p_i = f.pressure[i];
+    const Vec<D>& v_i = f.velocity[i];
+    for (auto p = list.begin(i); p < list.end(i); ++p) {
+      const std::uint32_t a = list.index[p];
+      const Vec<D>& e_ia = list.direction[p];  // from fluid particle i to boundary particle a
+      const double p_d = dummy_pressure<D>(p_i, rho_i, list.distance[p], e_ia, gravity,
                                            wall.acceleration[a], p_floor);
       const double rho_d = f.eos.density(p_d);
-      const Vec<D> v_d = dummy_velocity<D>(f.velocity[i], wall.velocity[a]);
-      const double p_star = boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d,
-                                                        (f.velocity[i] - v_d).dot(e_ia));
+      const Vec<D> v_d = dummy_velocity<D>(v_i, wall.velocity[a]);
+      const double p_star =
+          boundary_interface_pressure(riemann_, p_i, rho_i, p_d, rho_d, (v_i - v_d).dot(e_ia));
       const double volumes = wall.volume[a] * f.volume[i];
       // Eq. 20: the reaction of Eq. 16, pushing a away from i.
-      force -= (2.0 * volumes * p_star * reverse.kernel_derivative[p]) * e_ia;
+      Vec<D> force = -(2.0 * volumes * p_star * list.kernel_derivative[p]) * e_ia;
       // Eq. 21 with v_a^d the mirror of v_i about v_a: v_a^d - v_i = 2 (v_a - v_i).
       if (eta > 0.0) {
-        force +=
-            volumes * viscous_pair_term<D>(eta, Vec<D>(v_d - f.velocity[i]), reverse.distance[p], h,
-                                           reverse.kernel_derivative[p]);
+        force += volumes * viscous_pair_term<D>(eta, Vec<D>(v_d - v_i), list.distance[p], h,
+                                                list.kernel_derivative[p]);
       }
-      weighted_pressure += p_d * reverse.kernel_value[p];
-      weight += reverse.kernel_value[p];
+      pair_force_[p] = force;
+      pair_pressure_[p] = p_d;
     }
-    wall.force[a] = force;
-    wall.pressure[a] = weight > 0.0 ? weighted_pressure / weight : 0.0;
   });
+  std::fill(wall.force.begin(), wall.force.end(), Vec<D>::Zero());
+  std::vector<double> weight(wall.size(), 0.0);
+  std::fill(wall.pressure.begin(), wall.pressure.end(), 0.0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    for (auto p = list.begin(i); p < list.end(i); ++p) {
+      const std::uint32_t a = list.index[p];
+      wall.force[a] += pair_force_[p];
+      wall.pressure[a] += pair_pressure_[p] * list.kernel_value[p];
+      weight[a] += list.kernel_value[p];
+    }
+  }
+  for (std::size_t a = 0; a < wall.size(); ++a)
+    wall.pressure[a] = weight[a] > 0.0 ? wall.pressure[a] / weight[a] : 0.0;
 }
 
 template <int D>

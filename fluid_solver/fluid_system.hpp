@@ -30,6 +30,7 @@ class FluidSystem {
   FluidBody<D>& fluid() { return *fluid_; }
   const FluidBody<D>& fluid() const { return *fluid_; }
   std::vector<std::unique_ptr<BoundaryBody<D>>>& boundaries() { return boundaries_; }
+  const std::vector<std::unique_ptr<BoundaryBody<D>>>& boundaries() const { return boundaries_; }
   BoundaryBody<D>& add_boundary(std::unique_ptr<BoundaryBody<D>> body);
 
   const sph::Kernel<D>& kernel() const { return kernel_; }
@@ -66,8 +67,9 @@ class FluidSystem {
   double max_speed() const;
 
   // --- loads on boundaries (Eqs. 20-21) ---------------------------------------------------
-  // Fills boundary.force with the fluid's pressure and viscous force on each particle, and
-  // boundary.pressure with the kernel average of the dummy pressures.
+  // Fills boundary.force with the fluid's pressure and viscous force on each particle (over the
+  // pairs of the last configuration update), and boundary.pressure with the kernel average of
+  // the dummy pressures.
   void compute_boundary_loads(BoundaryBody<D>& boundary);
 
   const sph::NeighbourList<D>& fluid_pairs() const { return fluid_pairs_; }
@@ -100,6 +102,8 @@ class FluidSystem {
   sph::NeighbourList<D> fluid_pairs_;
   std::vector<sph::NeighbourList<D>> boundary_pairs_;  // fluid targets, boundary sources
   int configurations_ = 0;
+  std::vector<Vec<D>> pair_force_;     // scratch of compute_boundary_loads
+  std::vector<double> pair_pressure_;  // scratch of compute_boundary_loads
 };
 
 // sigma_0 = V0 sum_j W(|x_j - x_i|) over a regular lattice of spacing dx, self included.

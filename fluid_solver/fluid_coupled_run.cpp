@@ -1,0 +1,196 @@
+#include "fluid_solver/fluid_coupled_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "coupler/participant.hpp"
+#include "fluid_solver/fluid_driver.hpp"
+#include "sph/pvd_series.hpp"
+#include "sph/vtp_writer.hpp"
+
+namespace fluid {
+
+namespace {
+
+// Interface points arrive packed point-major (x0 y0 x1 y1 ...).
+template <int D>
+Vec<D> point(const std::vector<double>& packed, std::size_t i) {
+  Vec<D> v;
+  for (int k = 0; k < D; ++k) v[k] = packed[i * D + k];
+  return v;
+}
+
+template <int D>
+std::unique_ptr<BoundaryBody<D>> make_interface(const coupler::Kinematics& k) {
+  if (k.dimension != D)
+    throw coupler::CouplingError("the solid sends " + std::to_string(k.dimension) +
+                                 "D interface points to a " + std::to_string(D) + "D fluid");
+  const std::size_t n = k.size();
+  if (k.positions.size() != n * D || k.volumes.size() != n)
+    throw coupler::CouplingError("interface kinematics: array sizes do not match the ids");
+  auto body = std::make_unique<BoundaryBody<D>>("solid_interface");
+  body->moving = true;
+  body->particles.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    body->particles.ids()[i] = k.ids[i];
+    body->volume[i] = k.volumes[i];
+  }
+  return body;
+}
+
+template <int D>
+void update_interface(BoundaryBody<D>& body, const coupler::Kinematics& k) {
+  const std::size_t n = body.size();
+  if (k.size() != n || k.positions.size() != n * D || k.velocities.size() != n * D)
+    throw coupler::CouplingError("interface kinematics changed size during the run");
+  for (std::size_t i = 0; i < n; ++i) {
+    body.position[i] = point<D>(k.positions, i);
+    body.velocity[i] = point<D>(k.velocities, i);
+    body.acceleration[i] =
+        k.accelerations.size() == n * D ? point<D>(k.accelerations, i) : Vec<D>::Zero();
+    if (k.normals.size() == n * D) body.normal[i] = point<D>(k.normals, i);
+  }
+}
+
+template <int D>
+class CoupledFluid {
+ public:
+  CoupledFluid(FluidCase<D>& c, const RunOptions& options, const std::atomic<bool>& interrupted)
+      : case_(c), options_(options), interrupted_(interrupted) {}
+
+  int execute() {
+    const coupler::RunParameters params = participant_.connect(
+        options_.coupling_endpoint, coupler::Role::fluid, "fluid_solver", options_.run_token);
+    spdlog::info("fluid: joined run {} ({})", params.run_id, params.scheme);
+    FluidDriver<D> driver(case_, options_);
+    driver.summary().json()["coupling"] = {
+        {"window", window_on_advection() ? "advection" : "acoustic"}, {"scheme", params.scheme}};
+    FluidSystem<D>& system = driver.system();
+    const double probe_dt = case_.time.probe_interval;
+    int next_probe = 1;
+    bool configured = false;
+    double configuration_age = 0.0;
+    double advection_limit = 0.0;
+
+    propose(system);
+    while (true) {
+      if (interrupted_) throw coupler::CouplingError("interrupted by signal");
+      const coupler::Grant grant = participant_.wait_grant();
+      const coupler::Kinematics kinematics = participant_.receive_kinematics();
+      if (!interface_) {
+        interface_ = &system.add_boundary(make_interface<D>(kinematics));
+        interface_series_.emplace(options_.out / "solid_interface.pvd");
+      }
+      update_interface(*interface_, kinematics);
+
+      // The advection-step stages run at every window on the advection step, and on the
+      // acoustic window whenever the configuration is an advection step old.
+      if (!configured || window_on_advection() || configuration_age >= advection_limit) {
+        driver.advection_stages();
+        if (!configured) {
+          driver.write_snapshot();
+          driver.sample_probes();
+          write_interface(driver.time());
+        }
+        configured = true;
+        configuration_age = 0.0;
+        advection_limit = system.advection_time_step().value;
+        driver.count_advection_step(grant.limited_by);
+      }
+
+      // Loads as the time average over the window's acoustic steps: the impulse the fluid gave
+      // the solid during the window, divided by the window.
+      std::vector<Vec<D>> load(interface_->size(), Vec<D>::Zero());
+      driver.acoustic_steps(grant.dt, [&](double dt) {
+        system.compute_boundary_loads(*interface_);
+        for (std::size_t a = 0; a < load.size(); ++a) load[a] += interface_->force[a] * dt;
+      });
+      for (auto& f : load) f /= grant.dt;
+      driver.set_time(grant.end);
+      configuration_age += grant.dt;
+
+      if (const auto failure = driver.find_unhealthy_particle()) {
+        driver.finish(failure);
+        driver.write_snapshot();
+        participant_.abort("fluid: " + *failure);
+        spdlog::error("fluid: aborted at t = {:.6g} s: {}", driver.time(), *failure);
+        return 1;
+      }
+      if (driver.time() >= next_probe * probe_dt - 1e-12) {
+        driver.sample_probes();
+        while (next_probe * probe_dt <= driver.time() + 1e-12) ++next_probe;
+      }
+      if (grant.is_output_time || grant.is_final) {
+        driver.write_snapshot();
+        write_interface(driver.time());
+      }
+
+      if (!grant.is_final) propose(system);  // rides on the loads below
+      send_loads(load, driver.time());
+      if (grant.is_final) {
+        driver.finish(std::nullopt);
+        participant_.finish(driver.summary().json().dump());
+        spdlog::info("fluid: completed at t = {:.6g} s", driver.time());
+        return 0;
+      }
+    }
+  }
+
+  coupler::Participant& participant() { return participant_; }
+
+ private:
+  bool window_on_advection() const { return case_.coupling_window == "advection"; }
+
+  void propose(FluidSystem<D>& system) {
+    const TimeStepLimit limit =
+        window_on_advection() ? system.advection_time_step() : system.acoustic_time_step();
+    participant_.propose(limit.value, limit.criterion);
+  }
+
+  void send_loads(const std::vector<Vec<D>>& load, double time) {
+    coupler::Loads loads;
+    loads.time = time;
+    loads.dimension = D;
+    loads.ids.assign(interface_->particles.ids().begin(), interface_->particles.ids().end());
+    loads.pressure_forces.reserve(load.size() * D);
+    for (const auto& f : load)
+      for (int k = 0; k < D; ++k) loads.pressure_forces.push_back(f[k]);
+    participant_.send_loads(loads);
+  }
+
+  void write_interface(double time) {
+    char name[48];
+    std::snprintf(name, sizeof name, "solid_interface_%05d.vtp", interface_snapshots_++);
+    sph::write_vtp(options_.out / "vtk" / name, interface_->particles);
+    interface_series_->add(time, std::string("vtk/") + name);
+  }
+
+  FluidCase<D>& case_;
+  const RunOptions& options_;
+  const std::atomic<bool>& interrupted_;
+  coupler::Participant participant_;
+  BoundaryBody<D>* interface_ = nullptr;
+  std::optional<sph::PvdSeries> interface_series_;
+  int interface_snapshots_ = 0;
+};
+
+}  // namespace
+
+template <int D>
+int run_coupled(FluidCase<D>& c, const RunOptions& options, const std::atomic<bool>& interrupted) {
+  CoupledFluid<D> run(c, options, interrupted);
+  try {
+    return run.execute();
+  } catch (const coupler::RunAborted& e) {
+    spdlog::error("fluid: {}", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    spdlog::error("fluid: coupling failed: {}", e.what());
+    run.participant().abort(std::string("fluid: ") + e.what());
+    return 1;
+  }
+}
+
+template int run_coupled<2>(FluidCase<2>&, const RunOptions&, const std::atomic<bool>&);
+template int run_coupled<3>(FluidCase<3>&, const RunOptions&, const std::atomic<bool>&);
+
+}  // namespace fluid

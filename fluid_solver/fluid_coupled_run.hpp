@@ -1,0 +1,15 @@
+// The fluid as a participant of a coupled run: the solid's interface points become a moving
+// boundary (Eqs. 16-19, the code of the fixed walls) and their loads (Eqs. 20-21) go back.
+#pragma once
+
+#include <atomic>
+
+#include "fluid_solver/fluid_case.hpp"
+#include "fluid_solver/fluid_run.hpp"
+
+namespace fluid {
+
+template <int D>
+int run_coupled(FluidCase<D>& c, const RunOptions& options, const std::atomic<bool>& interrupted);
+
+}  // namespace fluid
