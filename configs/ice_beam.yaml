@@ -13,7 +13,9 @@
 # for 10 s); the default S = 10 keeps the loading ten times slower than the beam's first
 # bending period (4.1 ms) over the ~50 ms to failure, so the response stays quasi-static.
 # bench/solid reports the deflection at failure and the wall time for several S.
-# Supports and loader are ice-stiff blocks moved as rigid bodies (every particle constrained).
+# Supports and loader are ice-stiff blocks 28 mm (8 dx) wide moved as rigid bodies (every
+# particle constrained). Narrower ones (3 dx) concentrate the contact stress so much that the
+# pressure-insensitive J2 model crushes the ice under them before the tension face yields.
 scene: ice_beam
 dimension: 2
 parameters:
@@ -31,17 +33,17 @@ solids:
       damping: {coefficient: 0.25}
       contact: {}
   - name: left_support
-    shape: {box: {lower: [-0.30525, -0.0105], upper: [-0.29475, 0.0]}}
+    shape: {box: {lower: [-0.314, -0.0105], upper: [-0.286, 0.0]}}
     material: {model: linear_elastic, density: 896.977, youngs_modulus: 6.81e9, poisson_ratio: 0.33}
     effects: {contact: {}}
     constraints: [{name: fixed, type: clamp}]
   - name: right_support
-    shape: {box: {lower: [0.29475, -0.0105], upper: [0.30525, 0.0]}}
+    shape: {box: {lower: [0.286, -0.0105], upper: [0.314, 0.0]}}
     material: {model: linear_elastic, density: 896.977, youngs_modulus: 6.81e9, poisson_ratio: 0.33}
     effects: {contact: {}}
     constraints: [{name: fixed, type: clamp}]
   - name: loader
-    shape: {box: {lower: [-0.00525, 0.07], upper: [0.00525, 0.0875]}}
+    shape: {box: {lower: [-0.014, 0.07], upper: [0.014, 0.0875]}}
     material: {model: linear_elastic, density: 896.977, youngs_modulus: 6.81e9, poisson_ratio: 0.33}
     effects: {contact: {}}
     constraints:

@@ -40,4 +40,23 @@ Mat<D> deformation_gradient_rate(std::size_t i, const ReferenceNeighbours<D>& ne
   return sum * correction;
 }
 
+// Eq. 13 and its rate in one pass over the pairs (the damped solver needs both every step).
+template <int D, class Weight>
+void deformation_gradient_and_rate(std::size_t i, const ReferenceNeighbours<D>& neighbours,
+                                   const std::vector<double>& volume,
+                                   const std::vector<Vec<D>>& displacement,
+                                   const std::vector<Vec<D>>& velocity, const Mat<D>& correction,
+                                   const Weight& weight, Mat<D>& gradient, Mat<D>& rate) {
+  Mat<D> displacement_sum = Mat<D>::Zero();
+  Mat<D> velocity_sum = Mat<D>::Zero();
+  for (std::size_t k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+    const std::size_t j = neighbours.neighbour[k];
+    const Vec<D> scaled_gradient = (weight(k) * volume[j]) * neighbours.gradient[k];
+    displacement_sum += (displacement[j] - displacement[i]) * scaled_gradient.transpose();
+    velocity_sum += (velocity[j] - velocity[i]) * scaled_gradient.transpose();
+  }
+  gradient = displacement_sum * correction + Mat<D>::Identity();
+  rate = velocity_sum * correction;
+}
+
 }  // namespace solid

@@ -141,18 +141,22 @@ void SolidBody<D>::compute_stress(double step) {
     for_each_particle(size(), [&](std::size_t i) {
       const Mat<D>& B = (*correction_)[i];
       Mat<D>& F = (*deformation_gradient_)[i];
+      Mat<D> rate_of_F;
       if (fracture_) {
         // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
         // velocity: between chain events the increment equals that of the total form exactly,
         // and when chains break F stays continuous (see fracture_chains.hpp).
-        F += step * deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
+        rate_of_F = deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
+        F += step * rate_of_F;
+      } else if (damping_) {
+        deformation_gradient_and_rate<D>(i, neighbours_, V, *displacement_, *velocity_, B, weight,
+                                         F, rate_of_F);
       } else {
         F = solid::deformation_gradient<D>(i, neighbours_, V, *displacement_, B, weight);
       }
       Mat<D> P = model_->first_piola_stress(i, F);
       if (damping_) {
-        const Mat<D> rate = deformation_gradient_rate<D>(i, neighbours_, V, *velocity_, B, weight);
-        const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate);
+        const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
         P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
         damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
       }

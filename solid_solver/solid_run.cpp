@@ -212,15 +212,21 @@ class SolidRun {
                    {"fracture_release", e.fracture_release},
                    {"balance", system_.energy_balance()}};
     double particle_count = 0.0;
-    std::size_t bytes = 0;
+    std::size_t bytes = 0, pair_bytes = 0;
     for (const auto& body : system_.bodies()) {
       particle_count += static_cast<double>(body->size());
       bytes += body->storage().bytes();
+      const auto& pairs = body->neighbours();
+      pair_bytes += pairs.offsets.capacity() * sizeof(std::uint32_t) +
+                    pairs.neighbour.capacity() * sizeof(std::uint32_t) +
+                    (pairs.gradient.capacity() + pairs.separation.capacity()) * sizeof(Vec<D>);
+      if (body->fracture()) pair_bytes += pairs.entry_count() * sizeof(double);
     }
     j["performance"] = {
         {"solid_particle_steps_per_second",
          wall > 0 ? particle_count * static_cast<double>(system_.steps()) / wall : 0.0},
         {"storage_bytes_per_particle", bytes / std::max(1.0, particle_count)},
+        {"reference_pair_bytes_per_particle", pair_bytes / std::max(1.0, particle_count)},
         {"peak_rss_bytes", sph::peak_resident_bytes()}};
     if (failure)
       summary_.set_status_aborted(*failure);

@@ -74,12 +74,13 @@ void throughput(const std::string& label, const std::string& scene,
     const auto summary =
         run(scene, work / (label + "_" + std::to_string(threads)), threads, overrides);
     rate[threads] = summary["performance"]["solid_particle_steps_per_second"];
-    bytes = summary["performance"]["storage_bytes_per_particle"];
+    bytes = summary["performance"]["storage_bytes_per_particle"].get<double>() +
+            summary["performance"]["reference_pair_bytes_per_particle"].get<double>();
     n = particles(summary);
   }
   std::printf(
       "%-34s %7.0f particles  1 thread %6.2f M  2 threads %6.2f M particle-steps/s"
-      "  (x%.2f)  %.0f B/particle fields\n",
+      "  (x%.2f)  %.0f B/particle (fields + pairs)\n",
       label.c_str(), n, rate[1] / 1e6, rate[2] / 1e6, rate[2] / rate[1], bytes);
 }
 
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
   CLI::App app{"solid_bench: TLSPH throughput and ice-beam accuracy against wall time"};
   std::vector<double> scales = {100, 30, 10};
   std::string work = (fs::temp_directory_path() / "fsi_solid_bench").string();
-  bool skip_ice = false;
+  bool skip_ice = false, skip_throughput = false;
   std::size_t serial_threshold = solid::loop_policy().serial_threshold;
   std::size_t grain = solid::loop_policy().grain_size;
   app.add_option("--serial-threshold", serial_threshold,
@@ -126,24 +127,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--work", work, "scratch output directory")->capture_default_str();
   app.add_flag("--skip-ice", skip_ice, "throughput only");
+  app.add_flag("--skip-throughput", skip_throughput, "ice beam only");
   CLI11_PARSE(app, argc, argv);
   solid::loop_policy().serial_threshold = serial_threshold;
   solid::loop_policy().grain_size = grain;
   std::printf("loop policy: serial below %zu particles, chunks of %zu\n", serial_threshold, grain);
 
-  std::printf("TLSPH throughput (velocity Verlet step, output at the scene intervals)\n");
-  throughput("oscillating plate H/dx=10", "oscillating_plate.yaml", {"time.end=0.2"}, work);
-  throughput("oscillating plate H/dx=20", "oscillating_plate.yaml",
-             {"time.end=0.05", "resolution.dx=0.001"}, work);
-  throughput("notched beam scheme 4, dx 0.423 mm", "notched_beam_scheme4.yaml",
-             {"time.end=0.00005"}, work);
-  // A body as small as the dam-break baffle (0.012 x 0.08 m at dx 2.5 mm: 160 particles).
-  throughput("small body (baffle-sized, 160)", "oscillating_plate.yaml",
-             {"time.end=0.5", "resolution.dx=0.0025",
-              "solids[0].shape={box: {lower: [-0.01, -0.006], upper: [0.07, 0.006]}}",
-              "solids[0].constraints[0].region={box: {lower: [-0.02, -0.01], upper: [0.0, 0.01]}}",
-              "solids[0].initial_velocity.y=0.1*x", "probes[0].point=[0.07, 0.0]"},
-             work);
+  if (!skip_throughput) {
+    std::printf("TLSPH throughput (velocity Verlet step, output at the scene intervals)\n");
+    throughput("oscillating plate H/dx=10", "oscillating_plate.yaml", {"time.end=0.2"}, work);
+    throughput("oscillating plate H/dx=20", "oscillating_plate.yaml",
+               {"time.end=0.05", "resolution.dx=0.001"}, work);
+    throughput("notched beam scheme 4, dx 0.423 mm", "notched_beam_scheme4.yaml",
+               {"time.end=0.00005"}, work);
+    // A body as small as the dam-break baffle (0.012 x 0.08 m at dx 2.5 mm: 160 particles).
+    throughput(
+        "small body (baffle-sized, 160)", "oscillating_plate.yaml",
+        {"time.end=0.5", "resolution.dx=0.0025",
+         "solids[0].shape={box: {lower: [-0.01, -0.006], upper: [0.07, 0.006]}}",
+         "solids[0].constraints[0].region={box: {lower: [-0.02, -0.01], upper: [0.0, 0.01]}}",
+         "solids[0].initial_velocity.y=0.1*x", "probes[0].point=[0.07, 0.0]"},
+        work);
+  }
   if (!skip_ice) {
     std::printf(
         "\nIce beam: loading-time scale S against wall time (Euler-Bernoulli with\n"
