@@ -148,6 +148,7 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
 
   // Sections that belong to the other solver are validated there.
   if (root.has("solids")) root.child("solids").accept_subtree();
+  if (root.has("parameters")) root.child("parameters").accept_subtree();
   if (const auto coupling = root.optional_child("coupling")) {
     // The fluid reads the window; the coordinator validates the rest of the section.
     c.coupling_window = coupling->get_choice_or("window", {"acoustic", "advection"}, "advection");
@@ -193,8 +194,15 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
   }
 
   if (const auto probes = root.optional_child("probes")) {
-    for (const sph::SceneNode& node : probes->items())
+    for (const sph::SceneNode& node : probes->items()) {
+      // In a coupled scene each probe may say which solver measures it.
+      if (node.has("solver") &&
+          node.get_choice("solver", {"fluid", "solid"}) == std::string("solid")) {
+        node.accept_subtree();
+        continue;
+      }
       c.probes.push_back(make_fluid_probe<D>(node, dx, wall_names));
+    }
   }
   document.check_all_consumed();
   return c;

@@ -5,7 +5,7 @@ A probe in the scene may name published data to draw with it:
 
     reference:
       file: reference/dambreak_front_martin_moyce_1952.csv
-      columns: [T, Z]            # reference columns for the axes
+      columns: [T, Z]            # reference columns: the x axis, then one or more curves
       scale: [11.59, 6.849]      # t and the probe's first column are multiplied by these
       series: series             # optional: a column that splits the file into curves
 """
@@ -46,22 +46,27 @@ def plot_probe(csv_path, spec, root, plots):
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     if ref:
         sx, sy = ref.get("scale", [1.0, 1.0])
-        xcol, ycol = ref["columns"]
+        xcol, ycols = ref["columns"][0], ref["columns"][1:]
         y = [float(v) * sy for v in data[columns[0]]]
         ax.plot([v * sx for v in t], y, "-", label="this run")
         ref_data = read_csv(os.path.join(root, ref["file"]))
         groups = {}
-        keys = ref_data.get(ref.get("series", ""), ["reference"] * len(ref_data[xcol]))
-        for k, x, yy in zip(keys, ref_data[xcol], ref_data[ycol]):
-            groups.setdefault(k, ([], []))
-            groups[k][0].append(float(x))
-            groups[k][1].append(float(yy))
+        for ycol in ycols:
+            keys = ref_data.get(ref.get("series", ""), [ycol] * len(ref_data[xcol]))
+            for k, x, yy in zip(keys, ref_data[xcol], ref_data[ycol]):
+                if yy == "":
+                    continue
+                groups.setdefault(k, ([], []))
+                groups[k][0].append(float(x))
+                groups[k][1].append(float(yy))
         for k, (x, yy) in groups.items():
-            ax.plot(x, yy, "o", ms=4, label=k)
+            ax.plot(x, yy, "o" if len(x) < 40 else "--", ms=4, label=k)
         ax.set_xlabel(xcol)
-        ax.set_ylabel(ycol)
+        ax.set_ylabel(", ".join(ycols) if len(ycols) == 1 else columns[0])
         ax.set_xlim(0, max(v * sx for v in t))
-        ax.set_ylim(0, 1.15 * max(y))  # the reference may run past this run's end
+        top = max(max(y), max(max(v) for _, v in groups.values()) if groups else 0.0)
+        bottom = min(min(y), min(min(v) for _, v in groups.values()) if groups else 0.0)
+        ax.set_ylim(min(0.0, 1.15 * bottom), 1.15 * top)
     else:
         for c in columns:
             ax.plot(t, [float(v) for v in data[c]], label=c)
