@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 
+#include "solid_solver/fragments.hpp"
 #include "solid_solver/solid_probes.hpp"
 #include "solid_solver/solid_scene.hpp"
 #include "solid_solver/solid_system.hpp"
@@ -142,6 +143,11 @@ class SolidRun {
       else
         c.intact = body->neighbours().entry_count() / 2;
       chains[body->name()] = {{"intact", c.intact}, {"damaged", c.damaged}, {"broken", c.broken}};
+      if (body->fracture()) {
+        const FragmentCount f = count_fragments(*body);
+        chains[body->name()]["fragments"] = f.fragments;  // pieces of >= 10 particles
+        chains[body->name()]["isolated_particles"] = f.isolated;
+      }
     }
     return chains;
   }

@@ -18,6 +18,7 @@ struct BeamOutcome {
   double worst_balance_error = 0.0;
   double broken_chains = 0.0;
   double max_plastic_strain = 0.0;
+  double fragments = 0.0;
 };
 
 // dx = 0.635 mm (10 particles through the thickness, 4,450 particles, against 0.423 mm and
@@ -46,6 +47,7 @@ BeamOutcome run_scheme(int scheme) {
   EXPECT_EQ(summary["status"], "completed");
   outcome.broken_chains = summary["chains"]["beam"]["broken"].get<double>();
   outcome.max_plastic_strain = summary["extremes"]["beam"]["max_effective_plastic_strain"];
+  outcome.fragments = summary["chains"]["beam"]["fragments"].get<double>();
   std::printf(
       "scheme %d: peak deflection %.2f mm, max plastic strain %.3f, broken chains %.0f, "
       "dissipated %.1f of %.1f J/m, worst balance error %.2e\n",

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "scene_run_helpers.hpp"
+#include "solid_solver/fragments.hpp"
 #include "solid_solver/solid_scene.hpp"
 #include "solid_solver/solid_system.hpp"
 #include "sph/scene_node.hpp"
@@ -14,29 +15,8 @@
 namespace solid {
 namespace {
 
-// Connected components of a body through chains that are not broken.
 std::vector<int> components(const SolidBody<2>& body) {
-  std::vector<int> label(body.size(), -1);
-  int next = 0;
-  for (std::size_t seed = 0; seed < body.size(); ++seed) {
-    if (label[seed] >= 0) continue;
-    std::vector<std::size_t> stack{seed};
-    label[seed] = next;
-    while (!stack.empty()) {
-      const std::size_t i = stack.back();
-      stack.pop_back();
-      for (auto k = body.neighbours().offsets[i]; k < body.neighbours().offsets[i + 1]; ++k) {
-        if (body.fracture()->factors()[k] <= 0.0) continue;
-        const auto j = body.neighbours().neighbour[k];
-        if (label[j] < 0) {
-          label[j] = next;
-          stack.push_back(j);
-        }
-      }
-    }
-    ++next;
-  }
-  return label;
+  return fragment_labels<2>(body);
 }
 
 // Smallest distance between the particles of two components.
@@ -91,6 +71,7 @@ TEST(TensionBar, SeparatesIntoTwoPiecesThatStaySeparated) {
   for (int l : label) ++sizes[l];
   const double halves = sizes[left] + sizes[right];
   EXPECT_GT(halves / bar.size(), 0.95);
+  EXPECT_EQ(count_fragments<2>(bar).fragments, 2u);
   // Separated, and the gap opened further: the pulled half moved on at 0.2 m/s.
   const double final_gap = gap(bar, label, left, right);
   std::printf(
