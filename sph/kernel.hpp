@@ -18,7 +18,8 @@ class Kernel {
   static_assert(D == 2 || D == 3, "kernels are defined for 2D and 3D");
 
  public:
-  Kernel(KernelType type, double smoothing_length) : type_(type), h_(smoothing_length) {
+  Kernel(KernelType type, double smoothing_length)
+      : type_(type), h_(smoothing_length), inv_h_(1.0 / smoothing_length) {
     if (!(smoothing_length > 0.0)) throw std::invalid_argument("smoothing length must be > 0");
     const double pi = std::numbers::pi;
     const double hd = D == 2 ? h_ * h_ : h_ * h_ * h_;
@@ -35,7 +36,7 @@ class Kernel {
 
   // W(r): kernel value at distance r >= 0.
   double value(double r) const {
-    const double q = r / h_;
+    const double q = r * inv_h_;
     if (q >= 2.0) return 0.0;
     if (type_ == KernelType::WendlandC2) {
       // Wendland C2: (1 - q/2)^4 (2q + 1).
@@ -51,21 +52,22 @@ class Kernel {
 
   // dW/dr: radial derivative at distance r >= 0 (non-positive).
   double derivative(double r) const {
-    const double q = r / h_;
+    const double q = r * inv_h_;
     if (q >= 2.0) return 0.0;
     if (type_ == KernelType::WendlandC2) {
       // d/dq [(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3.
       const double a = 1.0 - 0.5 * q;
-      return -5.0 * norm_ * q * a * a * a / h_;
+      return -5.0 * norm_ * q * a * a * a * inv_h_;
     }
-    if (q < 1.0) return norm_ * (-3.0 * q + 2.25 * q * q) / h_;
+    if (q < 1.0) return norm_ * (-3.0 * q + 2.25 * q * q) * inv_h_;
     const double b = 2.0 - q;
-    return -0.75 * norm_ * b * b / h_;
+    return -0.75 * norm_ * b * b * inv_h_;
   }
 
  private:
   KernelType type_;
   double h_;
+  double inv_h_;  // multiplications instead of divisions: these run once per pair per rebuild
   double norm_;
 };
 

@@ -79,7 +79,7 @@ void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& tar
       list.distance[p] = r;
       list.kernel_value[p] = kernel.value(r);
       list.kernel_derivative[p] = kernel.derivative(r);
-      list.direction[p] = in.displacement[k] / r;
+      list.direction[p] = in.displacement[k] * (1.0 / r);
     }
   });
 }
