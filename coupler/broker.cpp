@@ -74,11 +74,12 @@ struct Broker::Impl {
   std::mutex abort_mutex;
   std::optional<std::string> requested_abort;
 
-  std::map<std::string, Peer> peers;                             // by role
-  std::map<std::string, std::string> role_of;                    // identity -> role
-  std::map<std::string, std::pair<RoleProposal, bool>> pending;  // role -> proposal, standalone
-  std::map<std::uint64_t, WindowGrant> grants;                   // recent windows
-  std::map<std::string, std::deque<fsi::v1::Envelope>> held;     // for roles not registered yet
+  std::map<std::string, Peer> peers;                                 // by role
+  std::map<std::string, std::string> role_of;                        // identity -> role
+  std::map<std::string, std::pair<RoleProposal, bool>> pending;      // role -> proposal, standalone
+  std::map<std::uint64_t, WindowGrant> grants;                       // recent windows
+  std::vector<std::pair<std::string, fsi::v1::Envelope>> ungranted;  // data awaiting its grant
+  std::map<std::string, std::deque<fsi::v1::Envelope>> held;         // for roles not registered yet
 
   Clock::time_point started;
   bool done = false;
@@ -307,6 +308,8 @@ struct Broker::Impl {
       send(peers.at(role), e);
     }
     pending.clear();
+    for (auto& [to_role, data] : ungranted) deliver(to_role, std::move(data), grant);
+    ungranted.clear();
     if (on_grant) on_grant(grant);
   }
 
@@ -348,16 +351,33 @@ struct Broker::Impl {
       throw Violation{std::string("sent ") + kind + " for window " + std::to_string(window) +
                       ", expected window " + std::to_string(peer.data_windows)};
     }
-    const auto granted = grants.find(window);
-    if (granted == grants.end()) {
+    const bool negotiating = window == policy.windows() && !policy.finished();
+    if (negotiating && pending.count(peer.role) == 0) {
       throw Violation{std::string("sent ") + kind + " for window " + std::to_string(window) +
-                      " before that window was granted (propose a step first)"};
+                      " before proposing a step for it"};
     }
     ++peer.data_windows;
     peer.last_progress = Clock::now();
-    to_proto(granted->second, to_role,
-             is_kinematics ? *e.mutable_kinematics()->mutable_grant()
-                           : *e.mutable_loads()->mutable_grant());
+    if (negotiating) {
+      // The other participant has not proposed yet (typically window 0, before it registered):
+      // forwarded with the grant as soon as there is one.
+      ungranted.emplace_back(to_role, std::move(e));
+      return;
+    }
+    const auto granted = grants.find(window);
+    if (granted == grants.end()) {
+      throw Violation{std::string("sent ") + kind + " for window " + std::to_string(window) +
+                      ", which is not the window being granted (" +
+                      std::to_string(policy.windows()) + ")"};
+    }
+    deliver(to_role, std::move(e), granted->second);
+  }
+
+  // Forwards interface data with the grant of its window riding on it.
+  void deliver(const std::string& to_role, fsi::v1::Envelope e, const WindowGrant& grant) {
+    to_proto(grant, to_role,
+             e.has_kinematics() ? *e.mutable_kinematics()->mutable_grant()
+                                : *e.mutable_loads()->mutable_grant());
     const auto dest = peers.find(to_role);
     if (dest == peers.end()) {
       held[to_role].push_back(std::move(e));  // delivered when it registers

@@ -322,12 +322,19 @@ RunParameters Participant::connect(const std::string& endpoint, Role role, std::
   reg->set_name(m.name);
   reg->set_token(std::string(token));
   reg->set_pid(static_cast<std::uint32_t>(::getpid()));
-  m.send(hello);
-  m.wait_for([&] { return m.registration_reply.has_value(); }, "the registration reply", deadline,
-             /*broker_liveness=*/false);
+  try {
+    m.send(hello);
+    m.wait_for([&] { return m.registration_reply.has_value(); }, "the registration reply", deadline,
+               /*broker_liveness=*/false);
+  } catch (...) {
+    m.socket.set(zmq::sockopt::linger, 0);  // nobody will read the queued registration
+    m.aborted = true;
+    throw;
+  }
   const fsi::v1::RegistrationReply& reply = *m.registration_reply;
   if (!reply.accepted()) {
     m.aborted = true;  // nothing to tell the broker: it did not take us
+    m.socket.set(zmq::sockopt::linger, 0);
     throw CouplingError("the broker at " + endpoint + " rejected the " + to_string(role) +
                         " participant '" + m.name + "': " + reply.error());
   }
@@ -407,7 +414,7 @@ void Participant::send_kinematics(const Kinematics& kinematics) {
   auto* k = e.mutable_kinematics();
   wire::to_proto(kinematics, *k);
   k->set_window(window);
-  m.attach_queued_proposal(k->mutable_next_proposal());
+  if (m.queued_proposal) m.attach_queued_proposal(k->mutable_next_proposal());
   if (auto problem = wire::check(*k)) {
     throw std::invalid_argument("send_kinematics(): " + *problem);
   }
@@ -445,7 +452,7 @@ void Participant::send_loads(const Loads& loads) {
   auto* l = e.mutable_loads();
   wire::to_proto(loads, *l);
   l->set_window(window);
-  m.attach_queued_proposal(l->mutable_next_proposal());
+  if (m.queued_proposal) m.attach_queued_proposal(l->mutable_next_proposal());
   if (auto problem = wire::check(*l)) throw std::invalid_argument("send_loads(): " + *problem);
   m.send(e);
   ++m.data_sent;

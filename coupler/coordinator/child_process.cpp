@@ -122,6 +122,7 @@ std::optional<int> ChildProcess::wait_for(std::chrono::milliseconds timeout) {
 int ChildProcess::stop(std::chrono::milliseconds grace) {
   if (poll()) return *status_;
   ::kill(pid_, SIGTERM);
+  ::kill(pid_, SIGCONT);  // a stopped (frozen) process only acts on SIGTERM once continued
   if (wait_for(grace)) return *status_;
   ::kill(pid_, SIGKILL);
   while (!wait_for(std::chrono::milliseconds(1000))) {

@@ -41,12 +41,12 @@ double position(std::uint64_t id, std::uint64_t window, int axis) {
   return axis == 0 ? std::cos(phase) : std::sin(phase);
 }
 
-void inject_faults(const Options& o, std::uint64_t window, coupler::Participant& p) {
+void inject_faults(const Options& o, std::uint64_t window) {
   const auto w = static_cast<long>(window);
   if (w == o.crash_at) std::_Exit(3);
   if (w == o.abort_at) {
-    p.abort("test participant: abort injected at window " + std::to_string(window));
-    std::exit(1);
+    // Through main()'s handler, so the client's destructor flushes the Abort before exit.
+    throw std::runtime_error("abort injected at window " + std::to_string(window));
   }
   if (w == o.freeze_at) ::raise(SIGSTOP);
   if (w == o.hang_at) {
@@ -68,7 +68,7 @@ int run_solid(const Options& o, coupler::Participant& p, nlohmann::json& summary
   std::uint64_t substeps = 0;
   double t = 0.0;
   for (;;) {
-    inject_faults(o, windows, p);
+    inject_faults(o, windows);
     k.time = t;
     k.positions.resize(2 * n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -104,7 +104,7 @@ int run_fluid(const Options& o, coupler::Participant& p, nlohmann::json& summary
   double t = 0.0;
   p.propose(dt, "acoustic");
   for (;;) {
-    inject_faults(o, windows, p);
+    inject_faults(o, windows);
     const coupler::Grant g = p.wait_grant();
     const coupler::Kinematics k = p.receive_kinematics();
     if (g.start != t) throw std::runtime_error("grant does not start where the last one ended");
@@ -158,6 +158,8 @@ int main(int argc, char** argv) {
   try {
     const coupler::Role role = coupler::parse_role(o.role);
     p.connect(o.endpoint, role, "fsi_test_participant", o.token);
+    // The per-window cost is measured from here: registration is a one-off.
+    const auto first_window = std::chrono::steady_clock::now();
     const int rc =
         role == coupler::Role::solid ? run_solid(o, p, summary) : run_fluid(o, p, summary);
     const double wall =
@@ -165,7 +167,9 @@ int main(int argc, char** argv) {
     const coupler::ParticipantStats s = p.stats();
     summary["status"] = "completed";
     summary["wall_seconds"] = wall;
-    summary["us_per_window"] = 1e6 * wall / summary["windows"].get<double>();
+    const double loop =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - first_window).count();
+    summary["us_per_window"] = 1e6 * loop / summary["windows"].get<double>();
     summary["coupling"] = {{"messages_sent", s.messages_sent},
                            {"messages_received", s.messages_received},
                            {"bytes_sent", s.bytes_sent},

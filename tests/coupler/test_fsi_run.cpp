@@ -1,0 +1,195 @@
+// `fsi run` end to end with real processes over real ipc sockets: the coordinator spawns two
+// fsi_test_participant processes (one per role), which exchange dummy interface data through
+// the broker; faults are injected into one of them. Also prints (never asserts) the messaging
+// cost of one window, with and without piggy-backing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "broker_harness.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = FSI_BIN_DIR;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout + stderr
+  nlohmann::json summary;
+};
+
+class FsiRun : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = coupler_test::make_temp_dir(); }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+
+  fs::path scene(const std::string& name, const std::string& extra,
+                 const std::string& time = "{end: 0.05, output_interval: 0.01}") {
+    const fs::path file = fs::path(dir_) / (name + ".yaml");
+    std::ofstream(file) << "scene: " << name << "\n"
+                        << "dimension: 2\n"
+                        << "time: " << time << "\n"
+                        << "fluids: [{name: water}]\n"
+                        << "solids: [{name: plate}]\n"
+                        << extra;
+    return file;
+  }
+
+  Outcome fsi(const std::string& args, const std::string& fluid_flags = "",
+              const std::string& solid_flags = "") {
+    const fs::path out = fs::path(dir_) / ("out" + std::to_string(++runs_));
+    const fs::path log = fs::path(dir_) / ("fsi" + std::to_string(runs_) + ".log");
+    const std::string participant = kBin + "/fsi_test_participant";
+    const std::string command = kBin + "/fsi " + args + " --out " + out.string() +
+                                " --quiet --no-plots --fluid-cmd '" + participant +
+                                " --role fluid " + fluid_flags + "' --solid-cmd '" + participant +
+                                " --role solid " + solid_flags + "' > " + log.string() + " 2>&1";
+    Outcome o;
+    const int status = std::system(command.c_str());
+    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(log);
+    o.output.assign(std::istreambuf_iterator<char>(in), {});
+    std::ifstream s(out / "summary.json");
+    if (s) o.summary = nlohmann::json::parse(s, nullptr, false);
+    return o;
+  }
+
+  std::string dir_;
+  int runs_ = 0;
+};
+
+}  // namespace
+
+TEST_F(FsiRun, TwoProcessesCoupleToTheEndTime) {
+  const Outcome o = fsi("run " + scene("coupled", "coupling: {scheme: subcycled}\n").string(),
+                        "--dt 1e-3", "--dt 3e-4");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto& s = o.summary;
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["coupling"]["scheme"], "subcycled");
+  EXPECT_EQ(s["coupling"]["windows"], 50);
+  EXPECT_EQ(s["coupling"]["solid_substeps"], 50 * 4);  // ceil(1e-3 / 3e-4)
+  EXPECT_DOUBLE_EQ(s["coupling"]["simulated_time"].get<double>(), 0.05);
+  for (const char* role : {"fluid", "solid"}) {
+    const auto& p = s["participants"][role];
+    EXPECT_EQ(p["exit_code"], 0) << role;
+    EXPECT_EQ(p["summary"]["windows"], 50) << role;
+    EXPECT_EQ(p["summary"]["end_time"], 0.05) << role << ": both end exactly at the end time";
+  }
+  EXPECT_EQ(s["participants"]["solid"]["summary"]["substeps"], 200);
+}
+
+TEST_F(FsiRun, LockstepTakesTheSmallerStepAndNoSubsteps) {
+  const Outcome o = fsi("run " + scene("lockstep", "coupling: {scheme: lockstep}\n").string(),
+                        "--dt 1e-3", "--dt 5e-4");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.summary["coupling"]["windows"], 100);
+  EXPECT_EQ(o.summary["coupling"]["solid_substeps"], 100);
+  EXPECT_EQ(o.summary["coupling"]["limited_by"]["solid/solid_acoustic"]["windows"], 100);
+}
+
+TEST_F(FsiRun, ACrashingSolverEndsTheRunNamingWhoAndWhen) {
+  const Outcome o = fsi("run " + scene("crash", "").string(), "", "--crash-at-window 7");
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  EXPECT_NE(o.output.find("the solid process"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("exited with status 3"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("before finishing"), std::string::npos) << o.output;
+  EXPECT_EQ(o.summary["status"], "aborted");
+  EXPECT_NE(o.summary["abort_reason"].get<std::string>().find("window 7"), std::string::npos)
+      << o.summary["abort_reason"];
+  // The fluid was told to stop and says why in its own summary.
+  const auto& fluid = o.summary["participants"]["fluid"];
+  EXPECT_EQ(fluid["exit_code"], 1);
+  EXPECT_NE(fluid["summary"]["abort_reason"].get<std::string>().find("run aborted"),
+            std::string::npos);
+}
+
+TEST_F(FsiRun, AFrozenSolverIsCaughtByTheLivenessTimeout) {
+  const Outcome o = fsi(
+      "run " +
+          scene("frozen", "coupling: {heartbeat_interval: 0.1, liveness_timeout: 1.0}\n").string(),
+      "", "--freeze-at-window 3");
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  EXPECT_NE(o.output.find("solid 'fsi_test_participant'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("sent nothing for"), std::string::npos) << o.output;
+}
+
+TEST_F(FsiRun, AHungSolverIsCaughtByTheWindowTimeout) {
+  const Outcome o = fsi("run " + scene("hung", "coupling: {window_timeout: 1.0}\n").string(), "",
+                        "--hang-at-window 2");
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  EXPECT_NE(o.output.find("no progress for"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("waiting on solid"), std::string::npos) << o.output;
+}
+
+TEST_F(FsiRun, AnAbortingFluidIsReported) {
+  const Outcome o = fsi("run " + scene("abort", "").string(), "--abort-at-window 4", "");
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  EXPECT_NE(o.output.find("abort injected at window 4"), std::string::npos) << o.output;
+}
+
+TEST_F(FsiRun, BadScenesAreRejectedBeforeAnythingStarts) {
+  const fs::path bad = fs::path(dir_) / "bad.yaml";
+  std::ofstream(bad) << "scene: bad\ntime: {end: -1}\nfluids: [{name: w}]\n";
+  const Outcome o = fsi("run " + bad.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("time.end"), std::string::npos) << o.output;
+  const Outcome scheme = fsi("run " + scene("s", "coupling: {scheme: sometimes}\n").string());
+  EXPECT_EQ(scheme.exit_code, 2) << scheme.output;
+  EXPECT_NE(scheme.output.find("coupling.scheme"), std::string::npos) << scheme.output;
+  const Outcome missing_cmd = fsi("run " + scene("m", "").string() + " --solid-cmd /nonexistent");
+  EXPECT_NE(missing_cmd.exit_code, 0) << missing_cmd.output;
+}
+
+TEST_F(FsiRun, ASceneWithOnlyFluidsRunsTheFluidSolverAlone) {
+  const fs::path file = fs::path(dir_) / "solo.yaml";
+  std::ofstream(file) << "scene: solo\ntime: {end: 0.1}\nfluids: [{name: water}]\n";
+  const fs::path args = fs::path(dir_) / "args.txt";
+  const fs::path out = fs::path(dir_) / "solo_out";
+  const std::string command =
+      kBin + "/fsi run " + file.string() + " --out " + out.string() +
+      " --set time.end=0.2 --threads 1 --no-plots --fluid-cmd \"/bin/sh -c " +
+      "'echo \\\"\\$@\\\" > " + args.string() + "' sh\"";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(args);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "--scene " + file.string() + " --out " + out.string() +
+                      " --set time.end=0.2 --threads 1")
+      << "no broker flags for a solo run";
+}
+
+// Per-window messaging cost over ipc between real processes: proposal + grant + kinematics +
+// loads, 200 interface points, no computation. Printed for the report; never asserted.
+TEST_F(FsiRun, MessagingCostPerWindow) {
+  for (const bool piggyback : {true, false}) {
+    const std::string coupling = std::string("coupling: {scheme: subcycled, piggyback: ") +
+                                 (piggyback ? "true" : "false") + "}\n";
+    const fs::path file = scene(piggyback ? "cost_piggy" : "cost_plain", coupling,
+                                "{end: 2.0, output_interval: 0.1}");
+    const Outcome o =
+        fsi("run " + file.string(), "--dt 1e-3 --points 200", "--dt 1e-3 --points 200");
+    ASSERT_EQ(o.exit_code, 0) << o.output;
+    const auto& solid = o.summary["participants"]["solid"]["summary"];
+    const auto& broker = o.summary["coupling"]["broker"];
+    const double windows = o.summary["coupling"]["windows"].get<double>();
+    std::cout << "[ messaging ] piggyback " << (piggyback ? "on " : "off") << ": "
+              << solid["us_per_window"].get<double>() << " us per window over " << windows
+              << " windows; broker busy " << 1e6 * broker["busy_seconds"].get<double>() / windows
+              << " us/window, " << broker["messages_received"].get<double>() / windows
+              << " messages in / window, "
+              << solid["coupling"]["bytes_sent"].get<double>() / windows
+              << " bytes of kinematics / window\n";
+  }
+}
