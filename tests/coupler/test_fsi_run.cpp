@@ -193,3 +193,29 @@ TEST_F(FsiRun, MessagingCostPerWindow) {
               << " bytes of kinematics / window\n";
   }
 }
+
+// The Python example takes the solid's seat: the protocol is usable without the C++ client.
+TEST_F(FsiRun, ThePythonExternalSolidCouples) {
+  for (const char* piggyback : {"true", "false"}) {
+    const fs::path file =
+        scene(std::string("python_") + piggyback,
+              std::string("coupling: {scheme: subcycled, piggyback: ") + piggyback + "}\n");
+    const std::string python =
+        "/usr/bin/python3 " + std::string(FSI_SOURCE_DIR) + "/examples/external_solid.py";
+    const fs::path out = fs::path(dir_) / (std::string("py_") + piggyback);
+    const std::string command = "FSI_PYTHON_PROTO=" + kBin + "/../python " + kBin + "/fsi run " +
+                                file.string() + " --out " + out.string() +
+                                " --quiet --no-plots --fluid-cmd '" + kBin +
+                                "/fsi_test_participant --role fluid' --solid-cmd '" + python +
+                                "' > " + dir_ + "/py.log 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(dir_ + "/py.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), {});
+    ASSERT_EQ(WEXITSTATUS(status), 0) << text;
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_EQ(s["participants"]["solid"]["summary"]["solver"], "external_solid.py");
+    EXPECT_EQ(s["participants"]["solid"]["summary"]["end_time"], 0.05);
+    EXPECT_TRUE(fs::exists(out / "solid" / "probes" / "displacement.csv"));
+  }
+}
