@@ -185,7 +185,9 @@ TEST_F(FsiRun, MessagingCostPerWindow) {
     const auto& broker = o.summary["coupling"]["broker"];
     const double windows = o.summary["coupling"]["windows"].get<double>();
     std::cout << "[ messaging ] piggyback " << (piggyback ? "on " : "off") << ": "
-              << solid["us_per_window"].get<double>() << " us per window over " << windows
+              << solid["us_per_window"].get<double>() << " us per window (median "
+              << solid["window_us"]["median"].get<double>() << ", p10 "
+              << solid["window_us"]["p10"].get<double>() << ") over " << windows
               << " windows; broker busy " << 1e6 * broker["busy_seconds"].get<double>() / windows
               << " us/window, " << broker["messages_received"].get<double>() / windows
               << " messages in / window, "

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -14,10 +15,31 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "coupler/participant.hpp"
 
 namespace {
+
+// Wall time of every window, for median and percentiles: robust against a busy machine.
+std::vector<double> g_window_us;
+std::chrono::steady_clock::time_point g_window_start;
+
+void window_done() {
+  const auto now = std::chrono::steady_clock::now();
+  g_window_us.push_back(std::chrono::duration<double, std::micro>(now - g_window_start).count());
+  g_window_start = now;
+}
+
+nlohmann::json percentiles() {
+  std::vector<double> v = g_window_us;
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  return {{"p10", at(0.1)}, {"median", at(0.5)}, {"p90", at(0.9)}};
+}
 
 struct Options {
   std::string role;
@@ -90,6 +112,7 @@ int run_solid(const Options& o, coupler::Participant& p, nlohmann::json& summary
     substeps += static_cast<std::uint64_t>(g.substeps);
     t = g.end;
     ++windows;
+    window_done();
     if (g.is_final) break;
   }
   summary["windows"] = windows;
@@ -122,6 +145,7 @@ int run_fluid(const Options& o, coupler::Participant& p, nlohmann::json& summary
     ++windows;
     if (!g.is_final) p.propose(dt, "acoustic");
     p.send_loads(l);
+    window_done();
     if (g.is_final) break;
   }
   summary["windows"] = windows;
@@ -160,6 +184,7 @@ int main(int argc, char** argv) {
     p.connect(o.endpoint, role, "fsi_test_participant", o.token);
     // The per-window cost is measured from here: registration is a one-off.
     const auto first_window = std::chrono::steady_clock::now();
+    g_window_start = first_window;
     const int rc =
         role == coupler::Role::solid ? run_solid(o, p, summary) : run_fluid(o, p, summary);
     const double wall =
@@ -170,6 +195,7 @@ int main(int argc, char** argv) {
     const double loop =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - first_window).count();
     summary["us_per_window"] = 1e6 * loop / summary["windows"].get<double>();
+    summary["window_us"] = percentiles();
     summary["coupling"] = {{"messages_sent", s.messages_sent},
                            {"messages_received", s.messages_received},
                            {"bytes_sent", s.bytes_sent},
