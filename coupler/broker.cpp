@@ -74,12 +74,21 @@ struct Broker::Impl {
   std::mutex abort_mutex;
   std::optional<std::string> requested_abort;
 
-  std::map<std::string, Peer> peers;                                 // by role
-  std::map<std::string, std::string> role_of;                        // identity -> role
-  std::map<std::string, std::pair<RoleProposal, bool>> pending;      // role -> proposal, standalone
-  std::map<std::uint64_t, WindowGrant> grants;                       // recent windows
-  std::vector<std::pair<std::string, fsi::v1::Envelope>> ungranted;  // data awaiting its grant
-  std::map<std::string, std::deque<fsi::v1::Envelope>> held;         // for roles not registered yet
+  std::map<std::string, Peer> peers;                             // by role
+  std::map<std::string, std::string> role_of;                    // identity -> role
+  std::map<std::string, std::pair<RoleProposal, bool>> pending;  // role -> proposal, standalone
+  std::map<std::uint64_t, WindowGrant> grants;                   // recent windows
+  // Interface data on its way: the sender's bytes, and whether they are kinematics.
+  struct Data {
+    std::string to_role;
+    std::string bytes;
+    bool kinematics = false;
+  };
+  std::vector<Data> ungranted;  // data of the window still being negotiated
+  // For roles not registered yet: a message, or the original bytes of forwarded data.
+  std::map<std::string, std::deque<std::pair<std::string, fsi::v1::Envelope>>> held;
+  std::string_view
+      current_payload;  // the message being handled         // for roles not registered yet
 
   Clock::time_point started;
   bool done = false;
@@ -95,21 +104,30 @@ struct Broker::Impl {
   }
 
   // --- Sending. Never blocks: a full or vanished peer is logged, not waited for.
-  bool send_raw(const std::string& identity, fsi::v1::Envelope& e, std::uint64_t sequence) {
+  //
+  // A message on the wire is `prefix` + the serialized `envelope`. The prefix is empty except
+  // when forwarding interface data: then it is the sender's original bytes and the envelope a
+  // small patch (broker header + grant). Protobuf parses concatenated messages as one merged
+  // message, so the recipient sees the data with the grant in it, and the broker never
+  // re-serializes the arrays.
+  bool transmit(const std::string& identity, const std::string& prefix, fsi::v1::Envelope& e,
+                std::uint64_t sequence, const std::string& to) {
     e.set_protocol_version(wire::kProtocolVersion);
     e.set_run_id(config.run_id);
     e.set_sender("broker");
     e.set_sequence(sequence);
-    const std::string bytes = e.SerializeAsString();
+    std::string bytes = prefix;
+    e.AppendToString(&bytes);
     try {
       if (!socket.send(zmq::buffer(identity),
                        zmq::send_flags::sndmore | zmq::send_flags::dontwait) ||
           !socket.send(zmq::buffer(bytes), zmq::send_flags::dontwait)) {
-        spdlog::warn("broker: could not deliver {} (queue full)", wire::body_name(e));
+        spdlog::warn("broker: could not deliver {} to {} (its queue is full)", wire::body_name(e),
+                     to);
         return false;
       }
     } catch (const zmq::error_t& err) {
-      spdlog::warn("broker: could not deliver {}: {}", wire::body_name(e), err.what());
+      spdlog::warn("broker: could not deliver {} to {}: {}", wire::body_name(e), to, err.what());
       return false;
     }
     ++messages_out;
@@ -117,8 +135,14 @@ struct Broker::Impl {
     return true;
   }
 
-  void send(Peer& peer, fsi::v1::Envelope& e) {
-    if (send_raw(peer.identity, e, ++peer.sent_sequence)) peer.last_sent = Clock::now();
+  bool send_raw(const std::string& identity, fsi::v1::Envelope& e, std::uint64_t sequence) {
+    return transmit(identity, {}, e, sequence, "an unregistered peer");
+  }
+
+  void send(Peer& peer, fsi::v1::Envelope& e, const std::string& prefix = {}) {
+    if (transmit(peer.identity, prefix, e, ++peer.sent_sequence, peer.describe())) {
+      peer.last_sent = Clock::now();
+    }
   }
 
   void reply_error(const std::string& identity, std::uint64_t sequence, const std::string& what) {
@@ -272,7 +296,7 @@ struct Broker::Impl {
 
     auto& queue = held[peer.role];
     while (!queue.empty()) {
-      send(peer, queue.front());
+      send(peer, queue.front().second, queue.front().first);
       queue.pop_front();
     }
   }
@@ -308,7 +332,7 @@ struct Broker::Impl {
       send(peers.at(role), e);
     }
     pending.clear();
-    for (auto& [to_role, data] : ungranted) deliver(to_role, std::move(data), grant);
+    for (Data& data : ungranted) deliver(data, grant);
     ungranted.clear();
     if (on_grant) on_grant(grant);
   }
@@ -326,27 +350,30 @@ struct Broker::Impl {
     out.set_criterion(g.criterion);
   }
 
-  void handle_data(Peer& peer, fsi::v1::Envelope& e, const char* from_role, const char* to_role) {
+  void handle_data(Peer& peer, const fsi::v1::Envelope& e, const char* from_role,
+                   const char* to_role) {
     const char* kind = wire::body_name(e);
     if (peer.role != from_role) {
       throw Violation{std::string("sent ") + kind + ", which only the " + from_role + " sends"};
     }
     const bool is_kinematics = e.has_kinematics();
     std::uint64_t window = 0;
+    bool has_grant = false;
     if (is_kinematics) {
-      auto* k = e.mutable_kinematics();
-      if (k->has_next_proposal()) handle_proposal(peer, k->next_proposal(), false);
-      if (auto problem = wire::check(*k)) throw Violation{std::string(kind) + ": " + *problem};
-      window = k->window();
-      k->clear_next_proposal();
+      const auto& k = e.kinematics();
+      if (k.has_next_proposal()) handle_proposal(peer, k.next_proposal(), false);
+      if (auto problem = wire::check(k)) throw Violation{std::string(kind) + ": " + *problem};
+      window = k.window();
+      has_grant = k.has_grant();
     } else {
-      auto* l = e.mutable_loads();
-      if (l->has_next_proposal()) handle_proposal(peer, l->next_proposal(), false);
-      if (auto problem = wire::check(*l)) throw Violation{std::string(kind) + ": " + *problem};
-      window = l->window();
-      l->clear_next_proposal();
+      const auto& l = e.loads();
+      if (l.has_next_proposal()) handle_proposal(peer, l.next_proposal(), false);
+      if (auto problem = wire::check(l)) throw Violation{std::string(kind) + ": " + *problem};
+      window = l.window();
+      has_grant = l.has_grant();
     }
     if (done) return;  // the riding proposal aborted the run
+    if (has_grant) throw Violation{std::string(kind) + " carries a grant; only the broker sets it"};
     if (window != peer.data_windows) {
       throw Violation{std::string("sent ") + kind + " for window " + std::to_string(window) +
                       ", expected window " + std::to_string(peer.data_windows)};
@@ -358,10 +385,11 @@ struct Broker::Impl {
     }
     ++peer.data_windows;
     peer.last_progress = Clock::now();
+    Data data{to_role, std::string(current_payload), is_kinematics};
     if (negotiating) {
       // The other participant has not proposed yet (typically window 0, before it registered):
       // forwarded with the grant as soon as there is one.
-      ungranted.emplace_back(to_role, std::move(e));
+      ungranted.push_back(std::move(data));
       return;
     }
     const auto granted = grants.find(window);
@@ -370,19 +398,21 @@ struct Broker::Impl {
                       ", which is not the window being granted (" +
                       std::to_string(policy.windows()) + ")"};
     }
-    deliver(to_role, std::move(e), granted->second);
+    deliver(data, granted->second);
   }
 
-  // Forwards interface data with the grant of its window riding on it.
-  void deliver(const std::string& to_role, fsi::v1::Envelope e, const WindowGrant& grant) {
-    to_proto(grant, to_role,
-             e.has_kinematics() ? *e.mutable_kinematics()->mutable_grant()
-                                : *e.mutable_loads()->mutable_grant());
-    const auto dest = peers.find(to_role);
+  // Forwards interface data with the grant of its window riding on it. The sender's bytes go
+  // out as they came (its next_proposal included: recipients ignore it), followed by a patch.
+  void deliver(Data& data, const WindowGrant& grant) {
+    fsi::v1::Envelope patch;
+    to_proto(grant, data.to_role,
+             data.kinematics ? *patch.mutable_kinematics()->mutable_grant()
+                             : *patch.mutable_loads()->mutable_grant());
+    const auto dest = peers.find(data.to_role);
     if (dest == peers.end()) {
-      held[to_role].push_back(std::move(e));  // delivered when it registers
+      held[data.to_role].emplace_back(std::move(data.bytes), std::move(patch));
     } else {
-      send(dest->second, e);
+      send(dest->second, patch, data.bytes);
     }
   }
 
@@ -478,6 +508,7 @@ struct Broker::Impl {
         bytes_in += payload.size();
         const std::string id = frames[0].to_string();
         try {
+          current_payload = payload.to_string_view();
           handle(id, payload, extra);
         } catch (const Violation& v) {
           const auto it = role_of.find(id);
