@@ -221,3 +221,43 @@ TEST_F(FsiRun, ThePythonExternalSolidCouples) {
     EXPECT_TRUE(fs::exists(out / "solid" / "probes" / "displacement.csv"));
   }
 }
+
+TEST_F(FsiRun, CheckValidatesWithoutRunning) {
+  const std::string participant = kBin + "/fsi_test_participant";
+  const std::string log = " > " + dir_ + "/check.log 2>&1";
+  const std::string cmds = " --fluid-cmd '" + participant + " --role fluid' --solid-cmd '" +
+                           participant + " --role solid'";
+  auto check = [&](const fs::path& file, const std::string& extra) {
+    const int status = std::system((kBin + "/fsi check " + file.string() + extra + log).c_str());
+    std::ifstream in(dir_ + "/check.log");
+    return std::make_pair(WEXITSTATUS(status), std::string(std::istreambuf_iterator<char>(in), {}));
+  };
+  const fs::path good = scene("good", "coupling: {scheme: lockstep}\n");
+  auto [code, text] = check(good, cmds);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("fluid: ok"), std::string::npos) << text;
+  EXPECT_NE(text.find("solid: ok"), std::string::npos) << text;
+
+  // A solver that predates --check: reported and skipped, not a failure.
+  const std::string old_solver =
+      " --solid-cmd \"/bin/sh -c 'echo The following argument was not expected: --check >&2; "
+      "exit 2' sh\"";
+  std::tie(code, text) =
+      check(good, " --fluid-cmd '" + participant + " --role fluid'" + old_solver);
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("has no --check option"), std::string::npos) << text;
+
+  // A solver that finds the scene bad: its message is shown, exit 2.
+  const std::string picky =
+      " --solid-cmd \"/bin/sh -c 'echo plate.density: must be positive >&2; "
+      "exit 2' sh\"";
+  std::tie(code, text) = check(good, " --fluid-cmd '" + participant + " --role fluid'" + picky);
+  EXPECT_EQ(code, 2) << text;
+  EXPECT_NE(text.find("plate.density: must be positive"), std::string::npos) << text;
+
+  // The coordinator's own keys.
+  const fs::path bad = scene("bad", "coupling: {scheme: lockstep, liveness_timeout: 0.1}\n");
+  std::tie(code, text) = check(bad, cmds);
+  EXPECT_EQ(code, 2) << text;
+  EXPECT_NE(text.find("coupling.liveness_timeout"), std::string::npos) << text;
+}

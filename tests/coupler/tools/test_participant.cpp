@@ -159,8 +159,10 @@ int main(int argc, char** argv) {
   CLI::App app{"fsi_test_participant: a dummy coupling participant for tests"};
   Options o;
   app.add_option("--role", o.role, "fluid or solid")->required();
-  app.add_option("--coupling", o.endpoint, "broker endpoint")->required();
-  app.add_option("--run-token", o.token, "run token")->required();
+  bool check = false;
+  app.add_flag("--check", check, "accept the scene and exit 0 (nothing to validate)");
+  app.add_option("--coupling", o.endpoint, "broker endpoint");
+  app.add_option("--run-token", o.token, "run token");
   app.add_option("--scene", o.scene, "scene file (ignored)");
   app.add_option("--out", o.out, "output directory");
   app.add_option("--set", o.overrides, "ignored");
@@ -173,6 +175,11 @@ int main(int argc, char** argv) {
   app.add_option("--freeze-at-window", o.freeze_at);
   app.add_option("--hang-at-window", o.hang_at);
   CLI11_PARSE(app, argc, argv);
+  if (check) return 0;
+  if (o.endpoint.empty() || o.token.empty()) {
+    std::cerr << "fsi_test_participant: --coupling and --run-token are required\n";
+    return 2;
+  }
 
   nlohmann::json summary;
   summary["role"] = o.role;
