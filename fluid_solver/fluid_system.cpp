@@ -168,9 +168,14 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
         sum += (wall.volume[a] * p_star * list.kernel_derivative[p]) * e;
       }
     }
-    const Vec<D> total = (2.0 / rho_i) * sum + f.prior_acceleration[i];
-    f.acceleration[i] = total;
-    f.velocity[i] += total * dt;
+    f.acceleration[i] = (2.0 / rho_i) * sum + f.prior_acceleration[i];
+  });
+  // Updates only after every pair has read the old state: a neighbour's velocity must not
+  // change under a particle's sum (that would make results depend on thread timing). The first
+  // half drift of the density relaxation rides on the same pass.
+  parallel_particles(f.size(), [&](std::size_t i) {
+    f.velocity[i] += f.acceleration[i] * dt;
+    f.position[i] += f.velocity[i] * half;
   });
 }
 
@@ -178,7 +183,7 @@ template <int D>
 void FluidSystem<D>::density_relaxation(double dt) {
   FluidBody<D>& f = *fluid_;
   const double half = 0.5 * dt;
-  parallel_particles(f.size(), [&](std::size_t i) { f.position[i] += f.velocity[i] * half; });
+  // (The drift x += v dt/2 was done at the end of pressure_relaxation.)
 
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
@@ -205,10 +210,9 @@ void FluidSystem<D>::density_relaxation(double dt) {
                 list.kernel_derivative[p];
       }
     }
-    rate *= 2.0 * rho_i;
-    f.density_rate[i] = rate;
-    f.density[i] += rate * half;
+    f.density_rate[i] = 2.0 * rho_i * rate;
   });
+  parallel_particles(f.size(), [&](std::size_t i) { f.density[i] += f.density_rate[i] * half; });
 }
 
 template <int D>

@@ -55,10 +55,11 @@ class FluidSystem {
 
   // --- acoustic step --------------------------------------------------------------------
   // First half: rho += drho/dt dt/2, p = EoS(rho), x += v dt/2, then the momentum equation
-  // (Eq. 3 second line with Eq. 4's P*, boundaries by Eqs. 16, 18, 19), v += a dt.
+  // (Eq. 3 second line with Eq. 4's P*, boundaries by Eqs. 16, 18, 19), v += a dt, and the
+  // second half's drift x += v dt/2.
   void pressure_relaxation(double dt);
-  // Second half: x += v dt/2, the continuity equation (Eq. 3 first line with Eq. 4's U*),
-  // rho += drho/dt dt/2.
+  // Second half: the continuity equation (Eq. 3 first line with Eq. 4's U*),
+  // rho += drho/dt dt/2. Call right after pressure_relaxation with the same dt.
   void density_relaxation(double dt);
 
   // --- time step criteria (seed Eq. 22, fluid half) --------------------------------------

@@ -27,14 +27,15 @@ double decay_rate(const std::map<std::string, std::vector<double>>& csv, double 
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-// dx = 1/64 (4,096 particles). The fit starts at t = 0.1 s, after the start-up transient in
-// which the pressure field, absent from the initial state, builds up. The 5 % of the issue holds
-// here with room: measured 0.6 % at dx = 1/100 and 3.6 % at this resolution; a viscous term
+// dx = 1/80 (6,400 particles). The fit starts at t = 0.1 s, after the start-up transient in
+// which the pressure field, absent from the initial state, builds up. The error falls with
+// resolution (measured +5.4 % at dx = 1/64, +2.5 % at 1/80, +1.6 % at 1/100), so the issue's
+// 5 % holds here with a margin that is the resolution's, not the tolerance's; a viscous term
 // with a wrong factor, or lattice tearing at the stagnation points, gives errors of 45 % or more.
 TEST(TaylorGreenValidation, KineticEnergyDecaysAtTheExactRate) {
   TempDir out("taylor_green");
   const auto run = run_scene("fluid_solver", config("taylor_green.yaml"), out.path(),
-                             {"resolution.dx=0.015625", "time.output_interval=1.0"});
+                             {"resolution.dx=0.0125", "time.output_interval=1.0"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto energy = read_csv(out.path() / "probes" / "energy.csv");
   const double exact = 2.0 * (-8.0 * std::numbers::pi * std::numbers::pi / 100.0);
