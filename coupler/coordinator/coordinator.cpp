@@ -368,6 +368,11 @@ int run_coupled(const RunRequest& r, const SceneInfo& info) {
   if (r.plots) {
     for (const Child& c : children) draw_plots(r.out / c.role, info);
   }
+  if (ok) {
+    std::cout << "fsi: completed " << info.name << " to t = " << general(info.end_time) << " s in "
+              << general(elapsed()) << " s wall, " << result.coupling.value("windows", 0)
+              << " coupling windows; outputs in " << r.out.string() << "\n";
+  }
   return ok ? 0 : 1;
 }
 
