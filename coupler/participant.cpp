@@ -500,6 +500,7 @@ void Participant::finish(std::string_view summary_json) {
 }
 
 void Participant::abort(std::string_view reason) noexcept {
+  if (!impl_) return;  // moved from
   Impl& m = *impl_;
   if (m.aborted || m.finished) return;
   m.aborted = true;
