@@ -516,7 +516,7 @@ void Participant::abort(std::string_view reason) noexcept {
 }
 
 bool Participant::stop_requested() const noexcept {
-  return impl_->stop.load();
+  return impl_ && impl_->stop.load();
 }
 
 const RunParameters& Participant::parameters() const {
