@@ -492,7 +492,7 @@ struct Broker::Impl {
     std::vector<zmq::message_t> frames;
     while (!done) {
       zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
-      zmq::poll(&item, 1, slice);
+      wire::poll_one(item, slice);
       const auto busy_start = Clock::now();
       while (!done) {
         // A ROUTER message is [identity, payload]; a DEALER sends exactly one payload frame.

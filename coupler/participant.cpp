@@ -182,7 +182,7 @@ struct Participant::Impl {
   // Caller holds `io`. Waits up to `timeout` for traffic, then drains everything queued.
   void pump_locked(std::chrono::milliseconds timeout) {
     zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, timeout);
+    wire::poll_one(item, timeout);
     zmq::message_t message;
     while (socket.recv(message, zmq::recv_flags::dontwait)) handle_locked(message);
   }

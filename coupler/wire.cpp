@@ -1,5 +1,6 @@
 #include "coupler/wire.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -198,6 +199,13 @@ Loads from_proto(const fsi::v1::InterfaceLoads& l) {
   out.viscous_forces.assign(l.viscous_forces().begin(), l.viscous_forces().end());
   if (out.viscous_forces.empty()) out.viscous_forces.assign(out.pressure_forces.size(), 0.0);
   return out;
+}
+
+void poll_one(zmq_pollitem_t& item, std::chrono::milliseconds timeout) {
+  item.revents = 0;
+  if (zmq_poll(&item, 1, static_cast<long>(timeout.count())) < 0 && zmq_errno() != EINTR) {
+    throw std::runtime_error(std::string("zmq_poll failed: ") + zmq_strerror(zmq_errno()));
+  }
 }
 
 std::string printable_prefix(std::string_view bytes, std::size_t limit) {

@@ -3,6 +3,9 @@
 // and the plain types of coupling_types.hpp. Internal: solvers never include this.
 #pragma once
 
+#include <zmq.h>
+
+#include <chrono>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +32,10 @@ void to_proto(const Kinematics& kinematics, fsi::v1::InterfaceKinematics& out);
 void to_proto(const Loads& loads, fsi::v1::InterfaceLoads& out);
 Kinematics from_proto(const fsi::v1::InterfaceKinematics& kinematics);
 Loads from_proto(const fsi::v1::InterfaceLoads& loads);
+
+// zmq::poll on one item that treats an interrupting signal (EINTR) as "nothing arrived", so
+// that Ctrl-C is handled by the caller's loop instead of escaping as an exception.
+void poll_one(zmq_pollitem_t& item, std::chrono::milliseconds timeout);
 
 // Up to `limit` bytes of `bytes` as printable text with \xNN escapes, for error messages.
 std::string printable_prefix(std::string_view bytes, std::size_t limit = 32);

@@ -261,3 +261,27 @@ TEST_F(FsiRun, CheckValidatesWithoutRunning) {
   EXPECT_EQ(code, 2) << text;
   EXPECT_NE(text.find("coupling.liveness_timeout"), std::string::npos) << text;
 }
+
+TEST_F(FsiRun, CtrlCEndsTheRunAndStillWritesTheSummary) {
+  const fs::path file = scene("interrupted", "coupling: {window_timeout: 60}\n",
+                              "{end: 1.0e6, output_interval: 1.0}");
+  const fs::path out = fs::path(dir_) / "int_out";
+  const std::string participant = kBin + "/fsi_test_participant";
+  const std::string command = "timeout --preserve-status -s INT 1.5 " + kBin + "/fsi run " +
+                              file.string() + " --out " + out.string() +
+                              " --quiet --no-plots --fluid-cmd '" + participant +
+                              " --role fluid' --solid-cmd '" + participant +
+                              " --role solid --hang-at-window 100' > " + dir_ + "/int.log 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log(dir_ + "/int.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), {});
+  EXPECT_EQ(WEXITSTATUS(status), 1) << text;
+  std::ifstream in(out / "summary.json");
+  ASSERT_TRUE(in) << text;
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["status"], "aborted");
+  const std::string reason = s["abort_reason"];
+  EXPECT_TRUE(reason.find("interrupted by signal 2") != std::string::npos ||
+              reason.find("killed by signal 2") != std::string::npos)
+      << reason;
+}
