@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <iterator>
 #include <mutex>
@@ -87,8 +88,10 @@ struct Broker::Impl {
   std::vector<Data> ungranted;  // data of the window still being negotiated
   // For roles not registered yet: a message, or the original bytes of forwarded data.
   std::map<std::string, std::deque<std::pair<std::string, fsi::v1::Envelope>>> held;
-  std::string_view
-      current_payload;  // the message being handled         // for roles not registered yet
+  std::string_view current_payload;  // the message being handled
+  std::optional<Clock::time_point> first_data;
+  Clock::time_point last_data;
+  std::map<std::string, double> compute_seconds;  // role -> reported compute
 
   Clock::time_point started;
   bool done = false;
@@ -385,6 +388,8 @@ struct Broker::Impl {
     }
     ++peer.data_windows;
     peer.last_progress = Clock::now();
+    account_compute(peer.role,
+                    is_kinematics ? e.kinematics().compute_seconds() : e.loads().compute_seconds());
     Data data{to_role, std::string(current_payload), is_kinematics};
     if (negotiating) {
       // The other participant has not proposed yet (typically window 0, before it registered):
@@ -399,6 +404,38 @@ struct Broker::Impl {
                       std::to_string(policy.windows()) + ")"};
     }
     deliver(data, granted->second);
+  }
+
+  // Where the wall time of the windows went: the participants report their compute time with
+  // each data message; the rest of the span between the first and the last data message is the
+  // coupling's (messaging and waiting). The first data message's compute is start-up: left out.
+  void account_compute(const std::string& role, double seconds) {
+    const auto now = Clock::now();
+    if (!first_data) {
+      first_data = now;
+    } else if (std::isfinite(seconds) && seconds > 0.0) {
+      compute_seconds[role] += seconds;
+    }
+    last_data = now;
+  }
+
+  nlohmann::json timing() const {
+    nlohmann::json j;
+    if (!first_data) return j;
+    const double wall = seconds_between(*first_data, last_data);
+    double compute = 0.0;
+    for (const auto& [role, sec] : compute_seconds) {
+      j["compute_seconds"][role] = sec;
+      compute += sec;
+    }
+    const double coupling = std::max(0.0, wall - compute);
+    j["wall_seconds"] = wall;
+    j["coupling_seconds"] = coupling;
+    j["coupling_share"] = wall > 0.0 ? coupling / wall : 0.0;
+    if (policy.windows() > 0) {
+      j["coupling_us_per_window"] = 1e6 * coupling / static_cast<double>(policy.windows());
+    }
+    return j;
   }
 
   // Forwards interface data with the grant of its window riding on it. The sender's bytes go
@@ -537,6 +574,7 @@ struct Broker::Impl {
     }
     nlohmann::json coupling = policy.summary();
     coupling["piggyback"] = config.piggyback;
+    coupling["time"] = timing();
     coupling["broker"] = {{"messages_received", messages_in},
                           {"messages_sent", messages_out},
                           {"bytes_received", bytes_in},

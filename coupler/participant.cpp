@@ -58,6 +58,7 @@ struct Participant::Impl {
   bool finished_ack = false;
   Clock::time_point last_from_broker = Clock::now();
   Clock::time_point last_sent = Clock::now();
+  Clock::time_point last_wait_end = Clock::now();  // compute time is counted from here
   ParticipantStats stats;
   std::atomic<bool> stop{false};
 
@@ -199,8 +200,12 @@ struct Participant::Impl {
     struct Accumulate {
       ParticipantStats& stats;
       Clock::time_point start;
-      ~Accumulate() { stats.wait_seconds += seconds_between(start, Clock::now()); }
-    } accumulate{stats, start};
+      Clock::time_point& end;
+      ~Accumulate() {
+        end = Clock::now();
+        stats.wait_seconds += seconds_between(start, end);
+      }
+    } accumulate{stats, start, last_wait_end};
     const auto deadline = start + std::chrono::duration_cast<Clock::duration>(total);
     const auto heartbeat = std::chrono::duration<double>(parameters.heartbeat_interval);
     for (;;) {
@@ -414,6 +419,7 @@ void Participant::send_kinematics(const Kinematics& kinematics) {
   auto* k = e.mutable_kinematics();
   wire::to_proto(kinematics, *k);
   k->set_window(window);
+  k->set_compute_seconds(seconds_between(m.last_wait_end, Clock::now()));
   if (m.queued_proposal) m.attach_queued_proposal(k->mutable_next_proposal());
   if (auto problem = wire::check(*k)) {
     throw std::invalid_argument("send_kinematics(): " + *problem);
@@ -452,6 +458,7 @@ void Participant::send_loads(const Loads& loads) {
   auto* l = e.mutable_loads();
   wire::to_proto(loads, *l);
   l->set_window(window);
+  l->set_compute_seconds(seconds_between(m.last_wait_end, Clock::now()));
   if (m.queued_proposal) m.attach_queued_proposal(l->mutable_next_proposal());
   if (auto problem = wire::check(*l)) throw std::invalid_argument("send_loads(): " + *problem);
   m.send(e);

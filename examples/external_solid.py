@@ -207,6 +207,7 @@ def main():
         window = 0
         substeps = 0
         t = params.start_time
+        computed_from = time.monotonic()
         while True:
             proposal = pb.StepProposal(window=window, max_dt=dt_limit, criterion="spring")
             kin = pb.InterfaceKinematics(window=window, time=t, dimension=2)
@@ -223,11 +224,13 @@ def main():
                 link.send(proposal=proposal)
                 link.wait(lambda: link.grants.get(window), f"the grant of window {window}",
                           link.window_timeout)
+            kin.compute_seconds = time.monotonic() - computed_from  # for the broker's timing
             link.send(kinematics=kin)
             loads = link.wait(lambda: link.inbox.pop(0) if link.inbox else None,
                               f"the loads of window {window}", link.window_timeout)
             grant = link.wait(lambda: link.grants.get(window), f"the grant of window {window}",
                               link.window_timeout)
+            computed_from = time.monotonic()
             force = [sum(loads.pressure_forces[d::2]) + sum(loads.viscous_forces[d::2])
                      for d in range(2)]
             h = grant.window_dt / max(1, grant.substeps)
