@@ -88,6 +88,9 @@ TEST_F(FsiRun, TwoProcessesCoupleToTheEndTime) {
     EXPECT_EQ(p["summary"]["end_time"], 0.05) << role << ": both end exactly at the end time";
   }
   EXPECT_EQ(s["participants"]["solid"]["summary"]["substeps"], 200);
+  // Where the time went: reported, never asserted on (tests do not assert on wall time).
+  EXPECT_TRUE(s["coupling"]["time"].contains("coupling_share"));
+  EXPECT_TRUE(s["coupling"]["time"]["compute_seconds"].contains("fluid"));
 }
 
 TEST_F(FsiRun, LockstepTakesTheSmallerStepAndNoSubsteps) {
@@ -192,7 +195,9 @@ TEST_F(FsiRun, MessagingCostPerWindow) {
               << " us/window, " << broker["messages_received"].get<double>() / windows
               << " messages in / window, "
               << solid["coupling"]["bytes_sent"].get<double>() / windows
-              << " bytes of kinematics / window\n";
+              << " bytes of kinematics / window; broker-measured coupling "
+              << o.summary["coupling"]["time"]["coupling_us_per_window"].get<double>()
+              << " us/window\n";
   }
 }
 
