@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <iostream>
 
 #include "coupler/coordinator/coordinator.hpp"
 
@@ -58,6 +59,12 @@ int main(int argc, char** argv) {
   if (threads >= 0) request.threads = threads;
   request.progress = !quiet;
   request.plots = !no_plots;
-  if (run->parsed()) return coupler::run_scene(request);
-  return coupler::check_scene(request);
+  try {
+    if (run->parsed()) return coupler::run_scene(request);
+    return coupler::check_scene(request);
+  } catch (const std::exception& e) {
+    // run_scene and check_scene report their own errors; this is the last line of defence.
+    std::cerr << "fsi: " << e.what() << "\n";
+    return 1;
+  }
 }

@@ -11,8 +11,6 @@
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
-
 namespace coupler {
 
 std::vector<std::string> split_command(const std::string& command) {
@@ -71,6 +69,7 @@ ChildProcess ChildProcess::spawn(const std::vector<std::string>& argv,
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = -1;
