@@ -4,7 +4,7 @@ if(NOT SOLID_SOURCES)
   return()
 endif()
 add_library(solid_core STATIC ${SOLID_SOURCES})
-target_link_libraries(solid_core PUBLIC sph)
+target_link_libraries(solid_core PUBLIC sph coupler_participant)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(solid_solver main.cpp)

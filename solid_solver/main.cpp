@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   app.add_option("--set", options.overrides, "override a scene value: key.path=value (repeatable)");
   app.add_option("--threads", options.threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--check", options.check_only, "validate the scene and exit (0 valid, 2 invalid)");
+  app.add_option("--coupling", options.coupling_endpoint,
+                 "broker endpoint: run as the solid participant of a coupled run (set by fsi)");
+  app.add_option("--run-token", options.run_token, "the coupled run's token (set by fsi)");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress line");
   try {

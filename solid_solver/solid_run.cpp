@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 
+#include "coupler/participant.hpp"
 #include "solid_solver/fragments.hpp"
 #include "solid_solver/solid_probes.hpp"
 #include "solid_solver/solid_scene.hpp"
@@ -103,7 +104,144 @@ class SolidRun {
     return failure ? 1 : 0;
   }
 
+  // The solid as a participant of a coupled run (serial-staggered): send the interface
+  // kinematics at the window start, receive the fluid's loads over the window, then take the
+  // granted sub-steps with the loads held constant (Eq. 15).
+  int execute_coupled() {
+    const auto start = std::chrono::steady_clock::now();
+    const coupler::RunParameters params = participant_.connect(
+        options_.coupling_endpoint, coupler::Role::solid, "solid_solver", options_.run_token);
+    write_static_summary();
+    summary_.json()["coupling"] = {{"scheme", params.scheme}};
+    summary_.write();
+    system_.initialise();
+    sample_probes();
+    write_output();
+    index_interface();
+    double next_probe = scene_.probe_interval;
+    std::optional<std::string> failure;
+    std::size_t windows = 0;
+    while (true) {
+      const SystemStepProposal proposal = system_.propose_step();
+      participant_.propose(proposal.limit.step, proposal.limit.criterion);
+      participant_.send_kinematics(interface_kinematics());
+      apply_loads(participant_.receive_loads());
+      const coupler::Grant grant = participant_.wait_grant();
+      ++windows;
+      // Velocities averaged over the sub-steps, for the next window's kinematics.
+      for (auto& v : mean_velocity_) v.setZero();
+      for (int k = 0; k < grant.substeps; ++k) {
+        const double dt = grant.substep_dt();
+        system_.step(dt);
+        ++limiter_counts_[grant.limited_by == "solid" ? proposal.limit.criterion : "window"];
+        ++limiting_bodies_[proposal.body];
+        accumulate_mean_velocity(dt / grant.dt);
+      }
+      if (system_.time() >= next_probe - 1e-9 * scene_.end_time || grant.is_final) {
+        while (next_probe <= system_.time() + 1e-9 * scene_.end_time)
+          next_probe += scene_.probe_interval;
+        failure = check_state();
+        sample_probes();
+        if (failure) break;
+      }
+      if (grant.is_output_time || grant.is_final) write_output();
+      if (grant.is_final) break;
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary_.json()["coupling"]["windows"] = windows;
+    write_final_summary(wall, failure);
+    if (failure) {
+      write_output();
+      participant_.abort("solid: " + *failure);
+      std::cerr << "aborted: " << *failure << "\n";
+      return 1;
+    }
+    participant_.finish(summary_.json().dump());
+    return 0;
+  }
+
+  coupler::Participant& participant() { return participant_; }
+
  private:
+  // Interface points: every particle of the bodies that name the coupling effect (the fluid
+  // only interacts with those within its kernel support, so sending all costs little for thin
+  // structures). Ids: the body's index in the high 32 bits, the particle's id below.
+  void index_interface() {
+    for (std::size_t b = 0; b < system_.bodies().size(); ++b) {
+      auto& body = *system_.bodies()[b];
+      if (!body.fluid_force()) continue;
+      for (std::size_t i = 0; i < body.size(); ++i) {
+        const std::uint64_t id = (static_cast<std::uint64_t>(b) << 32) | body.storage().ids()[i];
+        interface_.push_back({b, i});
+        interface_index_[id] = interface_.size() - 1;
+        interface_ids_.push_back(id);
+        mean_velocity_.push_back(body.velocity()[i]);
+        // Reference normal: minus the gradient of the body's colour function, which points
+        // out of the solid at its surface and vanishes inside (sent as zero there).
+        const auto& pairs = body.neighbours();
+        Vec<D> g = Vec<D>::Zero();
+        for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k)
+          g += body.volume()[pairs.neighbour[k]] * pairs.gradient[k];
+        const double norm = g.norm();
+        const double surface = 0.1 / body.spacing();  // |grad| at a flat surface ~ 1/(2h)
+        reference_normal_.push_back(norm > surface ? Vec<D>(-g / norm) : Vec<D>::Zero());
+      }
+    }
+    if (interface_.empty())
+      throw coupler::CouplingError("no solid body names the coupling effect (effects: {coupling: {}})");
+  }
+
+  void accumulate_mean_velocity(double weight) {
+    for (std::size_t k = 0; k < interface_.size(); ++k) {
+      const auto& body = *system_.bodies()[interface_[k].first];
+      mean_velocity_[k] += weight * body.velocity()[interface_[k].second];
+    }
+  }
+
+  coupler::Kinematics interface_kinematics() const {
+    coupler::Kinematics k;
+    k.time = system_.time();
+    k.dimension = D;
+    k.ids = interface_ids_;
+    for (std::size_t n = 0; n < interface_.size(); ++n) {
+      const auto& body = *system_.bodies()[interface_[n].first];
+      const std::size_t i = interface_[n].second;
+      for (int d = 0; d < D; ++d) {
+        k.positions.push_back(body.position()[i][d]);
+        k.velocities.push_back(mean_velocity_[n][d]);
+        k.accelerations.push_back(body.acceleration()[i][d]);
+      }
+      k.volumes.push_back(body.volume()[i]);
+      // Normals follow the deformation as covectors: n = F^-T n0, renormalised.
+      Vec<D> normal = reference_normal_[n];
+      if (normal.squaredNorm() > 0.0) {
+        normal = body.deformation_gradient()[i].inverse().transpose() * normal;
+        normal.normalize();
+      }
+      for (int d = 0; d < D; ++d) k.normals.push_back(normal[d]);
+    }
+    return k;
+  }
+
+  void apply_loads(const coupler::Loads& loads) {
+    if (loads.dimension != D || loads.pressure_forces.size() != loads.ids.size() * D)
+      throw coupler::CouplingError("interface loads: array sizes do not match the ids");
+    for (std::size_t n = 0; n < loads.ids.size(); ++n) {
+      const auto it = interface_index_.find(loads.ids[n]);
+      if (it == interface_index_.end())
+        throw coupler::CouplingError("interface loads name an unknown point id " +
+                                     std::to_string(loads.ids[n]));
+      auto& body = *system_.bodies()[interface_[it->second].first];
+      Vec<D> f;
+      for (int d = 0; d < D; ++d) {
+        f[d] = loads.pressure_forces[n * D + d];
+        if (!loads.viscous_forces.empty()) f[d] += loads.viscous_forces[n * D + d];
+      }
+      (*body.fluid_force())[interface_[it->second].second] = f;
+    }
+  }
+
   std::optional<std::string> check_state() const {
     for (const auto& body : system_.bodies()) {
       if (!body->all_finite())
@@ -252,13 +390,31 @@ class SolidRun {
   std::map<std::string, std::size_t> limiter_counts_;
   std::map<std::string, std::size_t> limiting_bodies_;
   int output_index_ = 0;
+  coupler::Participant participant_;
+  std::vector<std::pair<std::size_t, std::size_t>> interface_;  // (body, particle)
+  std::map<std::uint64_t, std::size_t> interface_index_;       // id -> interface_ entry
+  std::vector<std::uint64_t> interface_ids_;
+  std::vector<Vec<D>> mean_velocity_;
+  std::vector<Vec<D>> reference_normal_;
 };
 
 template <int D>
 int run_dimension(const sph::SceneDocument& document, const RunOptions& options) {
   SolidScene<D> scene = read_solid_scene<D>(document.root());
   document.check_all_consumed();
-  return SolidRun<D>(std::move(scene), options).execute();
+  if (options.check_only) return 0;
+  SolidRun<D> run(std::move(scene), options);
+  if (options.coupling_endpoint.empty()) return run.execute();
+  try {
+    return run.execute_coupled();
+  } catch (const coupler::RunAborted& e) {
+    std::cerr << "solid: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "solid: coupling failed: " << e.what() << "\n";
+    run.participant().abort(std::string("solid: ") + e.what());
+    return 1;
+  }
 }
 
 }  // namespace

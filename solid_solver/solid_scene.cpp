@@ -157,6 +157,8 @@ template <int D>
 ProbeSpec<D> read_probe(const sph::SceneNode& node, const std::set<std::string>& bodies) {
   ProbeSpec<D> probe;
   probe.name = node.get<std::string>("name");
+  // Published data drawn with this probe's plot (scripts/plot_probes.py), not read here.
+  if (node.has("reference")) node.child("reference").accept_subtree();
   probe.type = node.get_choice("type", {"displacement", "chains", "contact_force", "energy"});
   auto read_body_name = [&](const char* key) {
     const std::string name = node.get<std::string>(key);
@@ -196,6 +198,10 @@ SolidScene<D> read_solid_scene(const sph::SceneNode& root) {
   SolidScene<D> scene;
   scene.name = root.get<std::string>("scene");
   read_scene_dimension(root);
+  // A coupled scene's fluid sections are validated by the fluid solver, `coupling` by the
+  // coordinator (and its `window` by the fluid).
+  for (const char* other : {"fluids", "walls", "coupling", "numerics"})
+    if (root.has(other)) root.child(other).accept_subtree();
   scene.parameters = read_parameters(root);
   const FormulaContext context = parameter_context(scene.parameters);
 
@@ -230,6 +236,12 @@ SolidScene<D> read_solid_scene(const sph::SceneNode& root) {
   if (const auto probes = root.optional_child("probes")) {
     std::set<std::string> probe_names;
     for (const sph::SceneNode& item : probes->items()) {
+      // In a coupled scene each probe may say which solver measures it.
+      if (item.has("solver") &&
+          item.get_choice("solver", {"fluid", "solid"}) == std::string("fluid")) {
+        item.accept_subtree();
+        continue;
+      }
       scene.probes.push_back(read_probe<D>(item, names));
       const ProbeSpec<D>& probe = scene.probes.back();
       if (probe.type == "displacement") {
