@@ -16,8 +16,13 @@ solids:
     shape: {box: {lower: [-0.06, -0.01], upper: [0.2, 0.01]}}
     material: {model: linear_elastic, density: 1000, youngs_modulus: 2.0e6, poisson_ratio: 0.3975}
     effects:
-      # Hourglass control; changes the period by < 0.1 % (tests/solid/test_oscillating_plate.cpp).
+      # Kelvin-Voigt damping of resolved high modes: period +0.001 %, amplitude -0.07 %.
       damping: {coefficient: 0.25}
+      # Ganzenmueller hourglass control: resists the zig-zag modes F cannot see. At V_f = 0.01
+      # the period is 0.2590 / 0.2578 / 0.2569 s at H/dx = 10 / 14 / 20 with it and
+      # 0.2694 / 0.2634 / 0.2600 s without (linear theory 0.2541 s): both converge to the same
+      # limit, the controlled lattice much faster.
+      hourglass_control: {coefficient: 10}
     constraints:
       - {name: root, type: clamp, region: {box: {lower: [-0.07, -0.02], upper: [0.0, 0.02]}}}
     initial_velocity:

@@ -21,6 +21,7 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
       storage_(setup.name),
       model_(std::move(setup.model)),
       damping_(setup.damping),
+      hourglass_(setup.hourglass),
       gravity_(setup.gravity),
       contact_(setup.contact),
       constraints_(std::move(setup.constraints)) {
@@ -72,6 +73,7 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
     damping_power_.assign(n, 0.0);
   }
   if (contact_) contact_force_ = &storage_.add_vector("contact_force", false);
+  if (setup.coupling) fluid_force_ = &storage_.add_vector("fluid_force");
 
   constrained_.assign(n, 0);
   for (const auto& constraint : constraints_)
@@ -215,10 +217,32 @@ void SolidBody<D>::compute_acceleration() {
       Vec<D> a =
           internal_acceleration<D>(i, neighbours_, *volume_, *mass_, *corrected_stress_, weight) +
           body_force;
+      if (hourglass_) a += hourglass_acceleration(i, weight);
       if (contact_force_) a += (*contact_force_)[i] / (*mass_)[i];
+      if (fluid_force_) a += (*fluid_force_)[i] / (*mass_)[i];  // Eq. 15
       (*acceleration_)[i] = a;
     });
   });
+}
+
+template <int D>
+template <class Weight>
+Vec<D> SolidBody<D>::hourglass_acceleration(std::size_t i, const Weight& weight) const {
+  const double factor = 0.5 * hourglass_->coefficient * model_->elastic().youngs_modulus;
+  const auto& x = *position_;
+  const auto& F = *deformation_gradient_;
+  const auto& V = *volume_;
+  Vec<D> force = Vec<D>::Zero();
+  for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
+    const double w = weight(k);
+    if (w == 0.0) continue;
+    const std::size_t j = neighbours_.neighbour[k];
+    const Vec<D>& X_ij = neighbours_.separation[k];
+    const double r0 = X_ij.norm();
+    const double scale = w * factor * V[i] * V[j] * kernel_.value(r0) / (r0 * r0);
+    force += hourglass_force<D>(F[i], F[j], X_ij, x[j] - x[i], scale);
+  }
+  return force / (*mass_)[i];
 }
 
 template <int D>

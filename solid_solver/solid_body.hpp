@@ -10,6 +10,7 @@
 #include "solid_solver/chain_weight.hpp"
 #include "solid_solver/constitutive_model.hpp"
 #include "solid_solver/fracture_chains.hpp"
+#include "solid_solver/hourglass_control.hpp"
 #include "solid_solver/numerical_damping.hpp"
 #include "solid_solver/reference_neighbours.hpp"
 #include "solid_solver/solid_time_step.hpp"
@@ -31,8 +32,10 @@ struct BodySetup {
   std::unique_ptr<ConstitutiveModel<D>> model;
   std::optional<FractureParameters> fracture;
   std::optional<DampingParameters> damping;
+  std::optional<HourglassParameters> hourglass;
   std::optional<Vec<D>> gravity;
   bool contact = false;
+  bool coupling = false;  // loaded by a fluid through the coupler (Eq. 15's f^F terms)
   std::vector<VelocityConstraint<D>> constraints;
   std::vector<Vec<D>> initial_velocity;  // empty: at rest
   PairVisibility<D> pair_visibility;     // empty: all pairs within the support interact
@@ -84,6 +87,10 @@ class SolidBody {
   const std::vector<Mat<D>>& correction() const { return *correction_; }
   // Force from contact on each particle, or nullptr when contact is off [N, N/m in 2D].
   std::vector<Vec<D>>* contact_force() { return contact_force_; }
+  // Fluid force on each particle (Eqs. 20-21, held over the sub-steps of a coupling window), or
+  // nullptr when the body is not coupled [N, N/m in 2D].
+  std::vector<Vec<D>>* fluid_force() { return fluid_force_; }
+  const std::vector<Vec<D>>* fluid_force() const { return fluid_force_; }
   const std::vector<Vec<D>>* contact_force() const { return contact_force_; }
 
   // --- stages of a step (velocity Verlet: kick, drift, forces, kick) ---
@@ -111,6 +118,8 @@ class SolidBody {
       fn(FullChains{});
   }
   void apply_constraints();
+  template <class Weight>
+  Vec<D> hourglass_acceleration(std::size_t i, const Weight& weight) const;
 
   std::string name_;
   double spacing_;
@@ -121,6 +130,7 @@ class SolidBody {
   ReferenceNeighbours<D> neighbours_;
   std::unique_ptr<FractureChains<D>> fracture_;
   std::optional<DampingParameters> damping_;
+  std::optional<HourglassParameters> hourglass_;
   double damping_viscosity_ = 0.0;  // eta [Pa s]
   std::optional<Vec<D>> gravity_;
   bool contact_;
@@ -147,6 +157,7 @@ class SolidBody {
   std::vector<Mat<D>>* corrected_stress_;  // P_i B0_i
   std::vector<double>* damage_ = nullptr;
   std::vector<Vec<D>>* contact_force_ = nullptr;
+  std::vector<Vec<D>>* fluid_force_ = nullptr;
   std::vector<double> damping_power_;  // per unit reference volume, this step [W/m^3]
   double damping_work_ = 0.0;
   double fracture_release_ = 0.0;

@@ -23,6 +23,13 @@ void read_damping(const sph::SceneNode& node, EffectTarget<D>& target) {
 }
 
 template <int D>
+void read_hourglass_control(const sph::SceneNode& node, EffectTarget<D>& target) {
+  HourglassParameters hourglass;
+  hourglass.coefficient = node.get_in_range_or("coefficient", 0.0, 1000.0, hourglass.coefficient);
+  target.body.hourglass = hourglass;
+}
+
+template <int D>
 void read_fracture(const sph::SceneNode& node, EffectTarget<D>& target) {
   FractureParameters fracture;
   fracture.max_plastic_strain = node.get_positive("max_plastic_strain");
@@ -45,16 +52,23 @@ void read_contact(const sph::SceneNode& node, EffectTarget<D>& target) {
     target.contact = contact;
 }
 
+// coupling: {} — the body is loaded by a fluid through the coupler; its particles are the
+// interface points the fluid sees as a moving boundary.
+template <int D>
+void read_coupling(const sph::SceneNode& node, EffectTarget<D>& target) {
+  if (node.size() != 0) node.fail("coupling takes no parameters (write 'coupling: {}')");
+  target.body.coupling = true;
+}
+
 template <int D>
 using EffectReader = std::function<void(const sph::SceneNode&, EffectTarget<D>&)>;
 
 template <int D>
 const std::map<std::string, EffectReader<D>>& effect_table() {
   static const std::map<std::string, EffectReader<D>> table = {
-      {"contact", read_contact<D>},
-      {"damping", read_damping<D>},
-      {"fracture", read_fracture<D>},
-      {"gravity", read_gravity<D>},
+      {"contact", read_contact<D>}, {"coupling", read_coupling<D>},
+      {"damping", read_damping<D>}, {"fracture", read_fracture<D>},
+      {"gravity", read_gravity<D>}, {"hourglass_control", read_hourglass_control<D>},
   };
   return table;
 }

@@ -128,7 +128,11 @@ class SolidRun {
       apply_loads(participant_.receive_loads());
       const coupler::Grant grant = participant_.wait_grant();
       ++windows;
-      // Velocities averaged over the sub-steps, for the next window's kinematics.
+      // Velocities averaged over the sub-steps, and the mean acceleration (velocity change over
+      // the window), for the next window's kinematics. The instantaneous acceleration carries
+      // the solid's stress waves, whose frequency the fluid's window cannot resolve.
+      for (std::size_t n = 0; n < interface_.size(); ++n)
+        mean_acceleration_[n] = system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
       for (auto& v : mean_velocity_) v.setZero();
       for (int k = 0; k < grant.substeps; ++k) {
         const double dt = grant.substep_dt();
@@ -136,6 +140,10 @@ class SolidRun {
         ++limiter_counts_[grant.limited_by == "solid" ? proposal.limit.criterion : "window"];
         ++limiting_bodies_[proposal.body];
         accumulate_mean_velocity(dt / grant.dt);
+      }
+      for (std::size_t n = 0; n < interface_.size(); ++n) {
+        const Vec<D>& v_end = system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
+        mean_acceleration_[n] = (v_end - mean_acceleration_[n]) / grant.dt;
       }
       if (system_.time() >= next_probe - 1e-9 * scene_.end_time || grant.is_final) {
         while (next_probe <= system_.time() + 1e-9 * scene_.end_time)
@@ -177,6 +185,7 @@ class SolidRun {
         interface_index_[id] = interface_.size() - 1;
         interface_ids_.push_back(id);
         mean_velocity_.push_back(body.velocity()[i]);
+        mean_acceleration_.push_back(Vec<D>::Zero());
         // Reference normal: minus the gradient of the body's colour function, which points
         // out of the solid at its surface and vanishes inside (sent as zero there).
         const auto& pairs = body.neighbours();
@@ -189,7 +198,8 @@ class SolidRun {
       }
     }
     if (interface_.empty())
-      throw coupler::CouplingError("no solid body names the coupling effect (effects: {coupling: {}})");
+      throw coupler::CouplingError(
+          "no solid body names the coupling effect (effects: {coupling: {}})");
   }
 
   void accumulate_mean_velocity(double weight) {
@@ -210,7 +220,7 @@ class SolidRun {
       for (int d = 0; d < D; ++d) {
         k.positions.push_back(body.position()[i][d]);
         k.velocities.push_back(mean_velocity_[n][d]);
-        k.accelerations.push_back(body.acceleration()[i][d]);
+        k.accelerations.push_back(mean_acceleration_[n][d]);
       }
       k.volumes.push_back(body.volume()[i]);
       // Normals follow the deformation as covectors: n = F^-T n0, renormalised.
@@ -392,10 +402,11 @@ class SolidRun {
   int output_index_ = 0;
   coupler::Participant participant_;
   std::vector<std::pair<std::size_t, std::size_t>> interface_;  // (body, particle)
-  std::map<std::uint64_t, std::size_t> interface_index_;       // id -> interface_ entry
+  std::map<std::uint64_t, std::size_t> interface_index_;        // id -> interface_ entry
   std::vector<std::uint64_t> interface_ids_;
   std::vector<Vec<D>> mean_velocity_;
   std::vector<Vec<D>> reference_normal_;
+  std::vector<Vec<D>> mean_acceleration_;
 };
 
 template <int D>

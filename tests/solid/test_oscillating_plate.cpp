@@ -38,28 +38,39 @@ PlateRun run_plate(const std::string& name, std::vector<std::string> overrides) 
   return run;
 }
 
-// V_f = 0.01 at H / dx = 14 over 2.2 periods. Measured convergence of the period at this
-// amplitude (undamped): H/dx = 6: 0.2899 s, 10: 0.2694 s, 14: 0.2634 s, 20: 0.2600 s, against
-// the linear 0.2540 s; so H/dx = 14 (2,548 particles) is the coarsest lattice meeting the
-// issue's 5 % (it gives 3.7 %). The remaining error is the lattice's bending stiffness, which
-// halves from H/dx = 10 to 20.
+// V_f = 0.01 at the scene's H / dx = 10 over 2.2 periods. Measured convergence of the period
+// at this amplitude, with the scene's hourglass control: H/dx = 10: 0.2590 s, 14: 0.2578 s,
+// 20: 0.2569 s; without it: 6: 0.2899 s, 10: 0.2694 s, 14: 0.2634 s, 20: 0.2600 s; linear
+// theory 0.2541 s. So the scene meets the 5 % at H/dx = 10 (1.9 %), and the bare
+// scheme first at H/dx = 14 (3.7 %, checked below too).
 TEST(OscillatingPlate, SmallAmplitudePeriodWithinFivePercentOfLinearTheory) {
-  const PlateRun run = run_plate("plate_small_amplitude",
-                                 {"parameters.V_f=0.01", "resolution.dx=0.0014285714285714286",
-                                  "time.end=0.56", "time.output_interval=0.28"});
+  const PlateRun run = run_plate("plate_small_amplitude", {"parameters.V_f=0.01", "time.end=0.56",
+                                                           "time.output_interval=0.28"});
   const double theory = linear_theory_period();
   const double error = (run.period - theory) / theory;
-  std::printf("plate V_f=0.01 H/dx=14: period %.4f s, linear theory %.4f s, error %+.2f %%\n",
+  std::printf("plate V_f=0.01 H/dx=10: period %.4f s, linear theory %.4f s, error %+.2f %%\n",
               run.period, theory, 100.0 * error);
   EXPECT_NEAR(theory, 0.254, 0.001);
   EXPECT_LT(std::abs(error), 0.05);
   EXPECT_EQ(run.summary["status"], "completed");
+
+  // The bare scheme (damping only, no hourglass control) at H/dx = 14.
+  const PlateRun bare =
+      run_plate("plate_small_amplitude_bare",
+                {"parameters.V_f=0.01", "resolution.dx=0.0014285714285714286", "time.end=0.56",
+                 "time.output_interval=0.28", "solids[0].effects={damping: {}}"});
+  const double bare_error = (bare.period - theory) / theory;
+  std::printf("plate V_f=0.01 H/dx=14 without hourglass control: period %.4f s, error %+.2f %%\n",
+              bare.period, 100.0 * bare_error);
+  EXPECT_LT(std::abs(bare_error), 0.05);
 }
 
-// Kinetic plus elastic energy over two periods without damping (effects replaced by an empty
-// map). Velocity Verlet on the variational TLSPH forces (Eqs. 11-13 are the exact gradient of
-// sum_i V_i psi(F_i) because B0 is symmetric) keeps it to ~1e-5 relative; the bound
-// is 2 %. Coarse lattice (H/dx = 6): the property does not depend on resolution.
+// Kinetic plus elastic energy over two periods without damping and without hourglass control
+// (effects replaced by an empty map; the hourglass force is not derived from the stored
+// energy, so it is left out of this check of Eqs. 11-13 themselves). Velocity Verlet on the
+// variational TLSPH forces (Eqs. 11-13 are the exact gradient of sum_i V_i psi(F_i) because B0 is
+// symmetric) keeps it to ~1e-5 relative; the bound is 2 %. Coarse lattice (H/dx = 6): the
+// property does not depend on resolution.
 TEST(OscillatingPlate, EnergyConservedWithinTwoPercentOverTwoPeriodsWithoutDamping) {
   const PlateRun run =
       run_plate("plate_energy", {"solids[0].effects={}", "resolution.dx=0.0033333333333333335",
@@ -81,8 +92,9 @@ TEST(OscillatingPlate, EnergyConservedWithinTwoPercentOverTwoPeriodsWithoutDampi
   EXPECT_LT(lowest_kinetic, 0.1 * initial);
 }
 
-// The Kelvin-Voigt damping (coefficient 0.25, the scene's default) against none, V_f = 0.01,
-// H/dx = 10, two periods. Measured: period +0.001 %, tip amplitude -0.07 %, 1.2 % of the
+// The Kelvin-Voigt damping (coefficient 0.25, the scene's default) against none (hourglass
+// control on in both), V_f = 0.01, H/dx = 10, two periods. Measured: period +0.03 %, tip
+// amplitude -0.11 %, 1.15 % of the
 // energy dissipated. The dissipated energy comes from the higher modes that the initial
 // velocity (the continuum mode shape, not an exact mode of the lattice) also excites, not from
 // the bending mode. Bounds: period 0.5 % and amplitude 0.5 % (ten times the measured effect,
@@ -93,7 +105,7 @@ TEST(OscillatingPlate, NumericalDampingBarelyTouchesTheBendingMode) {
   auto with = common;
   const PlateRun damped = run_plate("plate_damped", with);
   auto without = common;
-  without.push_back("solids[0].effects={}");
+  without.push_back("solids[0].effects={hourglass_control: {}}");
   const PlateRun undamped = run_plate("plate_undamped", without);
   const double initial = damped.energy.at("kinetic").front() + damped.energy.at("stored").front();
   const double dissipated = damped.energy.at("damping").back() / initial;
