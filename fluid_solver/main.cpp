@@ -3,7 +3,12 @@
 
 #include "fluid_solver/fluid_run.hpp"
 
-int main(int argc, char** argv) {
+#include <exception>
+#include <iostream>
+
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"fluid_solver: weakly compressible SPH with a Riemann solver (standalone)"};
   fluid::RunOptions options;
   std::string scene;
@@ -29,4 +34,15 @@ int main(int argc, char** argv) {
   options.out = out;
   options.progress = !quiet;
   return fluid::run_fluid_scene(options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // run_fluid_scene reports its own; this is a last guard
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
 }
