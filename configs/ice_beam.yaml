@@ -32,6 +32,10 @@ solids:
       fracture: {max_plastic_strain: 0.001}
       damping: {coefficient: 0.25}
       contact: {}
+    constraints:
+      # Symmetry plane: the two mid-span columns (x = +-dx/2) may not move sideways. Without it the frictionless
+      # beam slid 3 mm along its supports at S = 3 and lost the loader.
+      - {name: symmetry, type: clamp, axes: [x], region: {box: {lower: [-0.002, -0.01], upper: [0.002, 0.08]}}}
   - name: left_support
     shape: {box: {lower: [-0.314, -0.0105], upper: [-0.286, 0.0]}}
     material: {model: linear_elastic, density: 896.977, youngs_modulus: 6.81e9, poisson_ratio: 0.33}

@@ -77,7 +77,7 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
 
   constrained_.assign(n, 0);
   for (const auto& constraint : constraints_)
-    for (auto p : constraint.particles) constrained_[p] = 1;
+    for (auto p : constraint.particles) constrained_[p] |= constraint.axes;
 
   // Eq. 9, once, in the reference configuration.
   with_chain_weight([&](const auto& weight) {
@@ -113,7 +113,9 @@ template <int D>
 void SolidBody<D>::apply_constraints() {
   auto& v = *velocity_;
   for (const auto& constraint : constraints_)
-    for (auto p : constraint.particles) v[p] = constraint.velocity;
+    for (auto p : constraint.particles)
+      for (int d = 0; d < D; ++d)
+        if (constraint.axes & (1u << d)) v[p][d] = constraint.velocity[d];
 }
 
 template <int D>
@@ -210,7 +212,8 @@ void SolidBody<D>::compute_acceleration() {
   with_chain_weight([&](const auto& weight) {
     const Vec<D> body_force = gravity_ ? *gravity_ : Vec<D>::Zero();
     for_each_particle(size(), [&](std::size_t i) {
-      if (constrained_[i]) {
+      const unsigned fixed_axes = constrained_[i];
+      if (fixed_axes == (1u << D) - 1u) {
         (*acceleration_)[i].setZero();
         return;
       }

@@ -135,7 +135,7 @@ class SolidBody {
   std::optional<Vec<D>> gravity_;
   bool contact_;
   std::vector<VelocityConstraint<D>> constraints_;
-  std::vector<char> constrained_;
+  std::vector<unsigned char> constrained_;  // bit d: axis d of this particle is imposed
   double wave_speed_;
   // Largest eigenvalue of any B0 now, and at the start. A particle whose B0 grew (a crack face
   // with a thin support) responds stiffer, by sqrt of the growth; the acoustic step shrinks by

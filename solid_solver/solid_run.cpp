@@ -132,7 +132,8 @@ class SolidRun {
       // the window), for the next window's kinematics. The instantaneous acceleration carries
       // the solid's stress waves, whose frequency the fluid's window cannot resolve.
       for (std::size_t n = 0; n < interface_.size(); ++n)
-        mean_acceleration_[n] = system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
+        mean_acceleration_[n] =
+            system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
       for (auto& v : mean_velocity_) v.setZero();
       for (int k = 0; k < grant.substeps; ++k) {
         const double dt = grant.substep_dt();
@@ -142,7 +143,8 @@ class SolidRun {
         accumulate_mean_velocity(dt / grant.dt);
       }
       for (std::size_t n = 0; n < interface_.size(); ++n) {
-        const Vec<D>& v_end = system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
+        const Vec<D>& v_end =
+            system_.bodies()[interface_[n].first]->velocity()[interface_[n].second];
         mean_acceleration_[n] = (v_end - mean_acceleration_[n]) / grant.dt;
       }
       if (system_.time() >= next_probe - 1e-9 * scene_.end_time || grant.is_final) {

@@ -89,6 +89,17 @@ std::vector<VelocityConstraint<D>> read_constraints(const sph::SceneNode& body_n
       for (std::uint32_t i = 0; i < positions.size(); ++i) constraint.particles.push_back(i);
     }
     if (type == "velocity") constraint.velocity = read_formula_vector<D>(item, "velocity", context);
+    if (item.has("axes")) {
+      constraint.axes = 0;
+      for (const auto& axis : item.get<std::vector<std::string>>("axes")) {
+        int index = -1;
+        for (int d = 0; d < D; ++d)
+          if (axis == kAxisNames[d]) index = d;
+        if (index < 0)
+          item.fail_at("axes", "axes are axis names: x, y" + std::string(D == 3 ? ", z" : ""));
+        constraint.axes |= 1u << index;
+      }
+    }
     constraints.push_back(std::move(constraint));
   }
   return constraints;

@@ -12,7 +12,7 @@
 //       material: {model: linear_elastic | neo_hookean | j2_plasticity, density, ...}
 //       effects: {gravity: {...}, damping: {...}, fracture: {...}, contact: {...}}
 //       constraints: [{name, type: clamp | velocity, region: shape (default: whole body),
-//                      velocity: [formula, ...]}]
+//                      velocity: [formula, ...], axes: [x, y] (default: all)}]
 //       initial_velocity: {x: formula, y: formula, z: formula} in x, y, z and the parameters
 //   probes:
 //     - {name, type: displacement, body, point, components: [x, y], reaction_of: BODY}

@@ -15,6 +15,9 @@ struct VelocityConstraint {
   std::string name;
   std::vector<std::uint32_t> particles;
   sph::Vec<D> velocity = sph::Vec<D>::Zero();  // [m/s]; zero for a clamped region
+  // Axes the constraint imposes (bit d for axis d); all by default. A symmetry plane, say,
+  // fixes only x and leaves y free.
+  unsigned axes = (1u << D) - 1u;
 };
 
 }  // namespace solid
