@@ -18,6 +18,7 @@ namespace solid::testing {
 
 // A scene of configs/ by file name, or a path relative to the source tree ("tests/solid/...").
 inline std::filesystem::path config(const std::string& name) {
+  if (!name.empty() && name.front() == '/') return name;  // an absolute path as given
   if (name.find('/') != std::string::npos) return std::filesystem::path(FSI_SOURCE_DIR) / name;
   return std::filesystem::path(FSI_SOURCE_DIR) / "configs" / name;
 }
