@@ -5,6 +5,7 @@
 // Every case runs a real scene through solid_solver's run loop (output included, at the
 // scenes' own intervals) and reads its summary.json, so the numbers are what a user gets.
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,9 +71,12 @@ void throughput(const std::string& label, const std::string& scene,
                 const std::vector<std::string>& overrides, const fs::path& work) {
   double rate[3] = {0.0, 0.0, 0.0};
   double bytes = 0.0, n = 0.0;
+  std::string directory = label;  // a file-name-safe version of the label
+  for (char& c : directory)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   for (int threads : {1, 2}) {
     const auto summary =
-        run(scene, work / (label + "_" + std::to_string(threads)), threads, overrides);
+        run(scene, work / (directory + "_" + std::to_string(threads)), threads, overrides);
     rate[threads] = summary["performance"]["solid_particle_steps_per_second"];
     bytes = summary["performance"]["storage_bytes_per_particle"].get<double>() +
             summary["performance"]["reference_pair_bytes_per_particle"].get<double>();
