@@ -29,12 +29,11 @@ struct HourglassParameters {
 template <int D>
 Vec<D> hourglass_force(const Mat<D>& F_i, const Mat<D>& F_j, const Vec<D>& reference_separation,
                        const Vec<D>& current_separation, double scale) {
-  const double length = current_separation.norm();
-  if (length == 0.0) return Vec<D>::Zero();
-  const Vec<D> direction = current_separation / length;
-  const double error =
-      ((F_i + F_j) * reference_separation - 2.0 * current_separation).dot(direction);
-  return (-scale * error) * direction;
+  // delta x / |x| = ((e . x) / |x|^2) x with e the prediction error: no square root needed.
+  const double length2 = current_separation.squaredNorm();
+  if (length2 == 0.0) return Vec<D>::Zero();
+  const Vec<D> error = (F_i + F_j) * reference_separation - 2.0 * current_separation;
+  return (-scale * error.dot(current_separation) / length2) * current_separation;
 }
 
 }  // namespace solid

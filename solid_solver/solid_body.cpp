@@ -73,6 +73,17 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
     damping_power_.assign(n, 0.0);
   }
   if (contact_) contact_force_ = &storage_.add_vector("contact_force", false);
+  if (hourglass_) {
+    // alpha/2 E V_i V_j W(|X_ij|) / |X_ij|^2 is fixed by the reference configuration.
+    const double factor = 0.5 * hourglass_->coefficient * model_->elastic().youngs_modulus;
+    hourglass_scale_.resize(neighbours_.entry_count());
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
+        const double r0 = neighbours_.separation[k].norm();
+        hourglass_scale_[k] = factor * (*volume_)[i] * (*volume_)[neighbours_.neighbour[k]] *
+                              kernel_.value(r0) / (r0 * r0);
+      }
+  }
   if (setup.coupling) fluid_force_ = &storage_.add_vector("fluid_force");
 
   constrained_.assign(n, 0);
@@ -231,19 +242,15 @@ void SolidBody<D>::compute_acceleration() {
 template <int D>
 template <class Weight>
 Vec<D> SolidBody<D>::hourglass_acceleration(std::size_t i, const Weight& weight) const {
-  const double factor = 0.5 * hourglass_->coefficient * model_->elastic().youngs_modulus;
   const auto& x = *position_;
   const auto& F = *deformation_gradient_;
-  const auto& V = *volume_;
   Vec<D> force = Vec<D>::Zero();
   for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
     const double w = weight(k);
     if (w == 0.0) continue;
     const std::size_t j = neighbours_.neighbour[k];
-    const Vec<D>& X_ij = neighbours_.separation[k];
-    const double r0 = X_ij.norm();
-    const double scale = w * factor * V[i] * V[j] * kernel_.value(r0) / (r0 * r0);
-    force += hourglass_force<D>(F[i], F[j], X_ij, x[j] - x[i], scale);
+    force += hourglass_force<D>(F[i], F[j], neighbours_.separation[k], x[j] - x[i],
+                                w * hourglass_scale_[k]);
   }
   return force / (*mass_)[i];
 }

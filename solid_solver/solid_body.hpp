@@ -131,7 +131,8 @@ class SolidBody {
   std::unique_ptr<FractureChains<D>> fracture_;
   std::optional<DampingParameters> damping_;
   std::optional<HourglassParameters> hourglass_;
-  double damping_viscosity_ = 0.0;  // eta [Pa s]
+  std::vector<double> hourglass_scale_;  // per pair entry, when hourglass control is on
+  double damping_viscosity_ = 0.0;       // eta [Pa s]
   std::optional<Vec<D>> gravity_;
   bool contact_;
   std::vector<VelocityConstraint<D>> constraints_;
