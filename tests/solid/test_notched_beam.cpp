@@ -50,9 +50,9 @@ BeamOutcome run_scheme(int scheme) {
   outcome.fragments = summary["chains"]["beam"]["fragments"].get<double>();
   std::printf(
       "scheme %d: peak deflection %.2f mm, max plastic strain %.3f, broken chains %.0f, "
-      "dissipated %.1f of %.1f J/m, worst balance error %.2e\n",
+      "fragments %.0f, dissipated %.1f of %.1f J/m, worst balance error %.2e\n",
       scheme, 1e3 * outcome.peak_deflection, outcome.max_plastic_strain, outcome.broken_chains,
-      outcome.dissipated, outcome.initial_kinetic, outcome.worst_balance_error);
+      outcome.fragments, outcome.dissipated, outcome.initial_kinetic, outcome.worst_balance_error);
   return outcome;
 }
 
