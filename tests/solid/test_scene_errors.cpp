@@ -93,6 +93,10 @@ TEST(SceneErrors, ProbePointAwayFromItsBody) {
 
 // The executable itself: a scene error is a message on stderr and exit code 2.
 TEST(SceneErrors, SolverExitsWithCodeTwo) {
+  const std::filesystem::path solver = std::filesystem::path(FSI_BIN_DIR) / "solid_solver";
+  // solid_tests does not depend on the executable's target (tests/CMakeLists.txt is shared);
+  // a full build has it.
+  if (!std::filesystem::exists(solver)) GTEST_SKIP() << solver << " not built";
   const auto dir = testing::run_directory("scene_error_exit");
   std::filesystem::create_directories(dir);
   const auto scene = dir / "bad.yaml";
