@@ -10,9 +10,12 @@
 namespace sph {
 
 template <int D>
-void CellGrid<D>::build(const std::vector<Vec<D>>& positions, double min_cell_size,
-                        const PeriodicBox<D>& box) {
-  if (!(min_cell_size > 0.0)) throw std::invalid_argument("cell size must be positive");
+void CellGrid<D>::build(const std::vector<Vec<D>>& positions, double search_radius,
+                        const PeriodicBox<D>& box, int subdivisions) {
+  if (!(search_radius > 0.0)) throw std::invalid_argument("cell size must be positive");
+  if (subdivisions < 1) throw std::invalid_argument("subdivisions must be at least 1");
+  reach_ = subdivisions;
+  double min_cell_size = search_radius / subdivisions;
   const std::size_t n = positions.size();
 
   Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::max());
@@ -29,6 +32,10 @@ void CellGrid<D>::build(const std::vector<Vec<D>>& positions, double min_cell_si
     if (periodic_[k]) {
       const double length = box.upper[k] - box.lower[k];
       counts_[k] = static_cast<int>(std::floor(length / min_cell_size));
+      // Each of the 2 reach + 1 cells along the axis must be a distinct image.
+      if (counts_[k] < 2 * reach_ + 1 && reach_ > 1) {
+        return build(positions, search_radius, box, 1);  // a short axis: plain cells
+      }
       if (counts_[k] < 3) {
         throw std::invalid_argument("periodic axis " + std::to_string(k) +
                                     " must be at least three kernel supports long");

@@ -14,9 +14,13 @@ namespace sph {
 template <int D>
 class CellGrid {
  public:
-  // Bins `positions` into cells of at least `min_cell_size`. Non-periodic axes span the
+  // Bins `positions` into cells of at least `min_cell_size` / `subdivisions`, so that the
+  // (2 subdivisions + 1)^D cells around a particle cover the search radius min_cell_size.
+  // Finer cells (subdivisions 2) visit a smaller area, (5/6)^D of the candidates of plain cells
+  // (subdivisions 1), for more but shorter ranges. Non-periodic axes span the
   // particles' bounding box; periodic axes span the periodic box exactly.
-  void build(const std::vector<Vec<D>>& positions, double min_cell_size, const PeriodicBox<D>& box);
+  void build(const std::vector<Vec<D>>& positions, double min_cell_size, const PeriodicBox<D>& box,
+             int subdivisions = 2);
 
   // Particle indices ordered by cell; `cell_begin(c)..cell_end(c)` index into it.
   const std::vector<std::uint32_t>& sorted() const { return sorted_; }
@@ -31,7 +35,7 @@ class CellGrid {
     // Cells are numbered with axis 0 fastest, so the three cells of a row along axis 0 hold
     // one contiguous run of sorted particles: one range per row instead of one per cell.
     std::array<int, D> offset;
-    offset.fill(-1);
+    offset.fill(-reach_);
     while (true) {
       bool skip = false;
       std::int64_t row = 0;
@@ -48,18 +52,19 @@ class CellGrid {
       if (!skip) {
         row *= counts_[0];
         if (periodic_[0]) {
-          for (int dx = -1; dx <= 1; ++dx) {
+          for (int dx = -reach_; dx <= reach_; ++dx) {
             const std::int64_t cell = row + (centre[0] + dx + counts_[0]) % counts_[0];
             visit_range(cell_start_[cell], cell_start_[cell + 1], visit);
           }
         } else {
-          const int first = centre[0] > 0 ? centre[0] - 1 : 0;
-          const int last = centre[0] + 1 < counts_[0] ? centre[0] + 1 : counts_[0] - 1;
+          const int first = centre[0] > reach_ ? centre[0] - reach_ : 0;
+          const int last =
+              centre[0] + reach_ < counts_[0] ? centre[0] + reach_ : counts_[0] - 1;
           visit_range(cell_start_[row + first], cell_start_[row + last + 1], visit);
         }
       }
       int k = 1;
-      while (k < D && offset[k] == 1) offset[k++] = -1;
+      while (k < D && offset[k] == reach_) offset[k++] = -reach_;
       if (k == D) break;
       ++offset[k];
     }
@@ -82,6 +87,7 @@ class CellGrid {
   Vec<D> lower_ = Vec<D>::Zero();
   Vec<D> inverse_size_ = Vec<D>::Ones();
   std::array<int, D> counts_{};
+  int reach_ = 1;  // cells to each side that the search radius can reach
   std::array<bool, D> periodic_{};
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> sorted_;
