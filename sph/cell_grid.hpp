@@ -58,8 +58,7 @@ class CellGrid {
           }
         } else {
           const int first = centre[0] > reach_ ? centre[0] - reach_ : 0;
-          const int last =
-              centre[0] + reach_ < counts_[0] ? centre[0] + reach_ : counts_[0] - 1;
+          const int last = centre[0] + reach_ < counts_[0] ? centre[0] + reach_ : counts_[0] - 1;
           visit_range(cell_start_[row + first], cell_start_[row + last + 1], visit);
         }
       }

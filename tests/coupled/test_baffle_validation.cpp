@@ -28,7 +28,8 @@ TipSeries coupled_tip(const std::string& scene, const std::string& scheme) {
   const std::string cmd = binary("fsi") + " run " + config(scene) + " --out " +
                           out.path().string() +
                           " --quiet --set resolution.dx=0.005 --set time.end=0.45"
-                          " --set time.output_interval=0.45 --set coupling.scheme=" + scheme;
+                          " --set time.output_interval=0.45 --set coupling.scheme=" +
+                          scheme;
   const auto result = run_command(cmd);
   if (result.exit_code != 0) throw std::runtime_error("fsi run failed:\n" + result.output);
   const auto csv = read_csv(out.path() / "solid" / "probes" / "tip.csv");
