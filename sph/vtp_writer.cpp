@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "sph/atomic_file.hpp"
+#include "sph/xml_escape.hpp"
 
 namespace sph {
 
@@ -37,29 +38,6 @@ void append_base64(std::string& out, std::span<const std::byte> bytes) {
     out += rest == 2 ? kBase64Alphabet[v >> 6 & 63] : '=';
     out += '=';
   }
-}
-
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // VTK decodes header and payload as one base64 stream, so they are encoded together (encoding

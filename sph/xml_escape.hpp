@@ -1,0 +1,33 @@
+// Escaping of text placed in XML attributes (VTP array names, PVD file names).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace sph {
+
+inline std::string xml_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace sph
