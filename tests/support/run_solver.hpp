@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.hpp"
+
 namespace fsi_test {
 
 struct CommandResult {
@@ -38,27 +40,6 @@ inline std::string binary(const std::string& name) {
 inline std::string config(const std::string& name) {
   return std::string(FSI_SOURCE_DIR) + "/configs/" + name;
 }
-
-// A fresh directory under the system temp dir, removed when the test ends.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    path_ =
-        std::filesystem::temp_directory_path() /
-        ("fsi_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-  std::filesystem::path path_;
-};
 
 // Runs `solver --scene SCENE --out DIR --quiet --set ...`.
 inline CommandResult run_scene(const std::string& solver, const std::string& scene,
@@ -88,13 +69,6 @@ inline std::map<std::string, std::vector<double>> read_csv(const std::filesystem
       columns[names[k]].push_back(std::stod(cell));
   }
   return columns;
-}
-
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Linear interpolation of y(x) on increasing x.

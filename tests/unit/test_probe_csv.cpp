@@ -1,40 +1,21 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "sph/probe_csv.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Unique per process and test (ctest runs tests as parallel processes); removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("sph_csv_" + std::string(info->name()) + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fsi_test::read_text;
+using fsi_test::TempDir;
 
 TEST(ProbeCsv, HeaderAndRowsAreVisibleWhileWriterIsAlive) {
   TempDir dir;
-  const fs::path file = dir.path / "probes" / "tip.csv";
+  const fs::path file = dir.path() / "probes" / "tip.csv";
   sph::ProbeCsv csv(file, {"ux", "uy"});
   EXPECT_EQ(read_text(file), "t,ux,uy\n");
 
@@ -48,7 +29,7 @@ TEST(ProbeCsv, HeaderAndRowsAreVisibleWhileWriterIsAlive) {
 
 TEST(ProbeCsv, ValuesRoundTripExactly) {
   TempDir dir;
-  const fs::path file = dir.path / "p.csv";
+  const fs::path file = dir.path() / "p.csv";
   const std::vector<double> values = {1.0 / 7.0, 6.02214076e23, -1.2345678901234567e-8};
   {
     sph::ProbeCsv csv(file, {"a", "b", "c"});
@@ -70,17 +51,17 @@ TEST(ProbeCsv, ValuesRoundTripExactly) {
 
 TEST(ProbeCsv, RejectsWrongRowSizeAndBadColumns) {
   TempDir dir;
-  sph::ProbeCsv csv(dir.path / "p.csv", {"a"});
+  sph::ProbeCsv csv(dir.path() / "p.csv", {"a"});
   EXPECT_THROW(csv.write(0.0, {}), std::invalid_argument);
   EXPECT_THROW(csv.write(0.0, {1.0, 2.0}), std::invalid_argument);
-  EXPECT_EQ(read_text(dir.path / "p.csv"), "t,a\n");
-  EXPECT_THROW(sph::ProbeCsv(dir.path / "q.csv", {"a,b"}), std::invalid_argument);
-  EXPECT_THROW(sph::ProbeCsv(dir.path / "q.csv", {""}), std::invalid_argument);
+  EXPECT_EQ(read_text(dir.path() / "p.csv"), "t,a\n");
+  EXPECT_THROW(sph::ProbeCsv(dir.path() / "q.csv", {"a,b"}), std::invalid_argument);
+  EXPECT_THROW(sph::ProbeCsv(dir.path() / "q.csv", {""}), std::invalid_argument);
 }
 
 TEST(ProbeCsv, UnopenableFileNamesPath) {
   TempDir dir;
-  const fs::path blocker = dir.path / "not_a_dir";
+  const fs::path blocker = dir.path() / "not_a_dir";
   std::ofstream(blocker) << "x";
   try {
     sph::ProbeCsv csv(blocker / "p.csv", {"a"});

@@ -1,36 +1,17 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "sph/pvd_series.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Unique per process and test (ctest runs tests as parallel processes); removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("sph_pvd_" + std::string(info->name()) + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fsi_test::read_text;
+using fsi_test::TempDir;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -40,7 +21,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 TEST(PvdSeries, ValidAfterConstructionAndEveryAdd) {
   TempDir dir;
-  const fs::path file = dir.path / "out" / "plate.pvd";
+  const fs::path file = dir.path() / "out" / "plate.pvd";
   sph::PvdSeries series(file);
   std::string xml = read_text(file);
   EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
@@ -72,7 +53,7 @@ TEST(PvdSeries, ValidAfterConstructionAndEveryAdd) {
 
 TEST(PvdSeries, EscapesFileNames) {
   TempDir dir;
-  sph::PvdSeries series(dir.path / "a.pvd");
+  sph::PvdSeries series(dir.path() / "a.pvd");
   series.add(1.0, "vtk/a&b.vtp");
   EXPECT_NE(series.document().find("file=\"vtk/a&amp;b.vtp\""), std::string::npos);
 }

@@ -1,41 +1,22 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "sph/atomic_file.hpp"
 #include "sph/summary.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Unique per process and test (ctest runs tests as parallel processes); removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / ("sph_summary_" + std::string(info->name()) + "_" +
-                                        std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fsi_test::read_text;
+using fsi_test::TempDir;
 
 TEST(Summary, RoundTripsThroughJsonParser) {
   TempDir dir;
-  const fs::path file = dir.path / "out" / "summary.json";
+  const fs::path file = dir.path() / "out" / "summary.json";
   sph::Summary summary(file);
   EXPECT_EQ(summary.json()["status"], "running");
   summary.json()["scene"] = "dam_break";
@@ -57,7 +38,7 @@ TEST(Summary, RoundTripsThroughJsonParser) {
 
 TEST(Summary, AbortedCarriesReasonAndCompletedClearsIt) {
   TempDir dir;
-  sph::Summary summary(dir.path / "summary.json");
+  sph::Summary summary(dir.path() / "summary.json");
   summary.set_status_aborted("time step below minimum");
   summary.write();
   auto parsed = nlohmann::json::parse(read_text(summary.file()));
@@ -73,7 +54,7 @@ TEST(Summary, AbortedCarriesReasonAndCompletedClearsIt) {
 
 TEST(Summary, InvalidUtf8DoesNotPreventWriting) {
   TempDir dir;
-  sph::Summary summary(dir.path / "summary.json");
+  sph::Summary summary(dir.path() / "summary.json");
   summary.set_status_aborted("bad \xff byte");
   EXPECT_NO_THROW(summary.write());
   EXPECT_EQ(nlohmann::json::parse(read_text(summary.file()))["status"], "aborted");
@@ -81,7 +62,7 @@ TEST(Summary, InvalidUtf8DoesNotPreventWriting) {
 
 TEST(AtomicFile, ReplacesContentAndLeavesNoTemporary) {
   TempDir dir;
-  const fs::path file = dir.path / "sub" / "f.txt";
+  const fs::path file = dir.path() / "sub" / "f.txt";
   sph::write_file_atomically(file, "first");
   sph::write_file_atomically(file, "second");
   EXPECT_EQ(read_text(file), "second");
@@ -90,7 +71,7 @@ TEST(AtomicFile, ReplacesContentAndLeavesNoTemporary) {
 
 TEST(AtomicFile, FailureNamesPath) {
   TempDir dir;
-  const fs::path blocker = dir.path / "plain_file";
+  const fs::path blocker = dir.path() / "plain_file";
   sph::write_file_atomically(blocker, "x");
   try {
     sph::write_file_atomically(blocker / "child.txt", "y");

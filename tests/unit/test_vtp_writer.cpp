@@ -2,36 +2,17 @@
 
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "sph/vtp_writer.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Unique per process and test (ctest runs tests as parallel processes); removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("sph_vtp_" + std::string(info->name()) + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fsi_test::read_text;
+using fsi_test::TempDir;
 
 std::vector<unsigned char> base64_decode(const std::string& text) {
   const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -149,7 +130,7 @@ TEST(VtpWriter, PolyDataRoundTripsExactly) {
     d.arrays[0].values.resize(n);
     d.arrays[1].values.resize(3 * n);
     d.ids.resize(n);
-    const fs::path file = dir.path / "vtk" / ("body_" + std::to_string(n) + ".vtp");
+    const fs::path file = dir.path() / "vtk" / ("body_" + std::to_string(n) + ".vtp");
     sph::write_vtp(file, d);
     EXPECT_FALSE(fs::exists(fs::path(file.string() + ".tmp")));
     const std::string xml = read_text(file);
@@ -170,7 +151,7 @@ TEST(VtpWriter, TwoDimensionalStorage) {
   pressure = {0.1, -1.0 / 7.0, 123456.789};
   p.ids() = {10, 20, 1ull << 40};
 
-  const fs::path file = dir.path / "vtk" / "plate_00000.vtp";
+  const fs::path file = dir.path() / "vtk" / "plate_00000.vtp";
   sph::write_vtp(file, p);
   const std::string xml = read_text(file);
   EXPECT_TRUE(find_array(xml, "scratch").tag.empty()) << "unwritten field was written";
@@ -204,7 +185,7 @@ TEST(VtpWriter, ThreeDimensionalStorage) {
   }
   expected.arrays = {{"density", 1, density}, {"force", 3, f}};  // scalars first, then vectors
   expected.ids = p.ids();
-  const fs::path file = dir.path / "body.vtp";
+  const fs::path file = dir.path() / "body.vtp";
   sph::write_vtp(file, p);
   expect_document_holds(read_text(file), expected);
 }
