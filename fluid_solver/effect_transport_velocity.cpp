@@ -25,7 +25,7 @@ class TransportVelocityEffect : public FluidEffect<D> {
     FluidBody<D>& f = system.fluid();
     const auto& pairs = system.fluid_pairs();
     const double h = system.kernel().h();
-    const double sigma0 = lattice_number_density(system.kernel(), system.particle_spacing());
+    const double sigma0 = system.reference_number_density();
     const double rho0 = f.eos.reference_density;
     shift_.resize(f.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 512), [&](const auto& r) {

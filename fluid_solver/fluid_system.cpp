@@ -289,7 +289,8 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall) {
     }
   });
   std::fill(wall.force.begin(), wall.force.end(), Vec<D>::Zero());
-  std::vector<double> weight(wall.size(), 0.0);
+  std::vector<double>& weight = pair_weight_;
+  weight.assign(wall.size(), 0.0);
   std::fill(wall.pressure.begin(), wall.pressure.end(), 0.0);
   for (std::size_t i = 0; i < f.size(); ++i) {
     for (auto p = list.begin(i); p < list.end(i); ++p) {

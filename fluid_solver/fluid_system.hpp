@@ -37,6 +37,7 @@ class FluidSystem {
   double particle_spacing() const { return dx_; }
   const sph::PeriodicBox<D>& periodic_box() const { return box_; }
   const LowDissipationRiemannSolver& riemann() const { return riemann_; }
+  double reference_number_density() const { return lattice_number_density_; }  // sigma_0
 
   // Settings that effects switch on.
   Vec<D> gravity = Vec<D>::Zero();
@@ -105,6 +106,7 @@ class FluidSystem {
   int configurations_ = 0;
   std::vector<Vec<D>> pair_force_;     // scratch of compute_boundary_loads
   std::vector<double> pair_pressure_;  // scratch of compute_boundary_loads
+  std::vector<double> pair_weight_;    // scratch of compute_boundary_loads (per boundary particle)
 };
 
 // sigma_0 = V0 sum_j W(|x_j - x_i|) over a regular lattice of spacing dx, self included.
