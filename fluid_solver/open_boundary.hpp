@@ -14,12 +14,6 @@
 //    fixes no pressure and the outlet alone sets its level. A buffer particle that crosses the
 //    face is released into the fluid and a copy is emitted one buffer length upstream, which
 //    keeps the lattice.
-// Limitation (not a non-reflecting condition): a prescribed velocity reflects an acoustic wave
-// as a closed end does and a prescribed pressure as an open end does, so the weakly compressible
-// start-up waves leave only through viscous damping. That is quick at Re = 10 (the Poiseuille
-// test: density within 0.974 - 1.033 after the ramp) and slow at Re = 20 with nu = 1e-3 (the
-// cylinder channel keeps density swings of +-4 % for seconds). Characteristic-based
-// non-reflecting conditions (e.g. Lastiwka, Basa & Quinlan 2009) are the next step.
 //  - outlet: fluid particles inside the outlet buffer take the velocity extrapolated to order
 //    zero along the flow (the mean velocity of the fluid just upstream, per section bin of one
 //    spacing) and move rigidly with it, and take the prescribed pressure p(x, t) + p_b (pressure
@@ -28,6 +22,19 @@
 //    end has a truncated support, where a uniform pressure does not cancel in Eq. 3's pair sum,
 //    and left to its pair forces the buffer would be pushed out and drain the fluid (measured:
 //    7.7 % of the mass lost in 3 s of the cylinder channel with p_b = 1 Pa).
+// Reflection: by default a prescribed velocity reflects an acoustic wave as a closed end does
+// and a prescribed pressure as an open end does, so the weakly compressible start-up waves leave
+// only through viscous damping. That is quick at Re = 10 (the Poiseuille test: density within
+// 0.974 - 1.033 after the ramp) and slow at Re = 20 with nu = 1e-3 (the cylinder channel keeps
+// density swings of +-4 % for seconds). `non_reflecting: {relaxation_time: tau}` on an inlet or
+// an outlet makes it a characteristic boundary (acoustic_characteristics.hpp): measured on a
+// plane front of 1 Pa (tests/fluid/test_open_boundary_reflection.cpp), the outlet's reflection
+// falls from -0.96 to -0.27 and the inlet's from +1.30 to -0.35, independent of tau between
+// 0.5 and 1000 s (so the residue comes from the wave's measurement next to the face, not from
+// the relaxation). With both ends non-reflecting the channel's mean pressure is held only by
+// the relaxations, and the mean inflow drifts for several tau (the cylinder channel with tau =
+// 2 s: 0.30 m/s against the prescribed 0.20 at t = 1.7 s); a non-reflecting outlet behind a
+// prescribed velocity keeps the inflow.
 #pragma once
 
 #include <map>

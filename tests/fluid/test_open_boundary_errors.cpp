@@ -53,6 +53,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadOpenScene{"outside_domain", "lower: [-0.25, 0.0]\n    upper: [0.0, 1.0]",
                      "lower: [-0.25, 0.0]\n    upper: [0.0, 1.4]",
                      "buffer reaches outside the domain"},
+        BadOpenScene{"non_reflecting_without_time", "    pressure: 0\n",
+                     "    pressure: 0\n    non_reflecting: {}\n",
+                     "missing required key 'relaxation_time'"},
+        BadOpenScene{"non_reflecting_negative_time", "    pressure: 0\n",
+                     "    pressure: 0\n    non_reflecting: {relaxation_time: -1}\n",
+                     "relaxation_time"},
+        BadOpenScene{
+            "non_reflecting_unknown_key", "    direction: [1, 0]\n    velocity:",
+            "    direction: [1, 0]\n    non_reflecting: {relaxation_time: 1, sigma: 0.25}\n"
+            "    velocity:",
+            "unknown key 'sigma'"},
         BadOpenScene{"force_probe_unknown_wall", "  - name: mass\n    type: mass",
                      "  - name: drag\n    type: force_coefficients\n    wall: cylinder\n"
                      "    reference_length: 0.1\n    reference_speed: 0.2",

@@ -80,6 +80,23 @@ TEST(StandaloneRestart, FluidWithInletAndOutletKilledAndResumedWritesIdenticalPr
   EXPECT_EQ(resumed["outlet outflow"], full["outlet outflow"]);
 }
 
+// Non-reflecting inlet and outlet (tests/fluid/scenes/acoustic_channel.yaml, 1,100 particles)
+// killed while the inlet's pressure front crosses the channel: each boundary's entering invariant
+// and the inlet's velocity offset are state between steps, so the resumed run must restore them
+// to write the same probes.
+TEST(StandaloneRestart, NonReflectingBuffersKilledAndResumedWriteIdenticalProbes) {
+  TempDir dir("restart_non_reflecting");
+  const std::vector<std::string> sets = {"time.end=0.5", "time.output_interval=0.25",
+                                         "time.checkpoint_interval=0.15",
+                                         "inlets.0.non_reflecting.relaxation_time=2.0",
+                                         "outlets.0.non_reflecting.relaxation_time=2.0"};
+  expect_bit_identical_resume("fluid_solver", test_scene("fluid/scenes/acoustic_channel.yaml"),
+                              sets, dir.path() / "full", dir.path() / "resumed");
+  const auto full = summary_of(dir.path() / "full")["effects"];
+  EXPECT_GT(full["inlet inflow"]["emitted"].get<double>(), 0.0);
+  EXPECT_EQ(summary_of(dir.path() / "resumed")["effects"], full);
+}
+
 // The struck notched beam (plasticity, fracture, contact) at the coarse lattice of
 // tests/solid/test_notched_beam.cpp, to 0.5 ms: chains break after the checkpoint at 0.2 ms, so
 // the resumed part carries damage, broken chains and contact lists over the restart.
