@@ -1,18 +1,43 @@
 include(GoogleTest)
 
+# Suites whose tests all read one run made once per process (a function-local static in the
+# test file): each is one ctest entry running the whole suite, so the run is made once instead
+# of once per test process (ctest runs each discovered test in its own process).
+set(FSI_SHARED_RUN_SUITES ChannelFlag HydrostaticValidation StiffAluminiumBaffle)
+
 # One executable per folder; every test_*.cpp in it is picked up.
 function(fsi_test_suite name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
+  set(shared "")
+  foreach(suite ${FSI_SHARED_RUN_SUITES})
+    foreach(source ${sources})
+      file(STRINGS ${source} hits REGEX "^TEST\\(${suite},")
+      if(hits)
+        list(APPEND shared ${suite})
+        break()
+      endif()
+    endforeach()
+  endforeach()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FSI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+  if(shared)
+    list(JOIN shared ".*:" excluded)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${excluded}.*"
+                         PROPERTIES LABELS ${dir})
+    foreach(suite ${shared})
+      add_test(NAME ${suite}.AllOnOneRun COMMAND ${name} --gtest_filter=${suite}.*)
+      set_tests_properties(${suite}.AllOnOneRun PROPERTIES LABELS ${dir})
+    endforeach()
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+  endif()
 endfunction()
 
 fsi_test_suite(sph_unit_tests unit sph)

@@ -281,7 +281,7 @@ const AluminiumRuns& aluminium_runs() {
 // the flow's energy budget, against which the aluminium baffle's coupling error is measured.
 constexpr double kDamBreakPotential = 0.146 * 0.292 * 1000.0 * 9.81 * 0.292 / 2.0;
 
-TEST(Stability, StiffAluminiumBaffleStaysStableSubcycledAndIsCheaperThanLockstep) {
+TEST(StiffAluminiumBaffle, StaysStableSubcycledAndIsCheaperThanLockstep) {
   const CoupledOutcome& s = aluminium_runs().subcycled;
   const CoupledOutcome& l = aluminium_runs().lockstep;
   ASSERT_GT(s.simulated, 0.0);
@@ -307,14 +307,14 @@ TEST(Stability, StiffAluminiumBaffleStaysStableSubcycledAndIsCheaperThanLockstep
 // rho U^2 ~ 6 kPa (the measured mean load gives 0.6 um, the rigid-baffle run peaks at 2.05 um;
 // the bound is kept, not tightened). Met to 0.4 s (5.5-6.2 um) since the default kinematics
 // changed (115 um before).
-TEST(Stability, StiffAluminiumBaffleStaysNearItsQuasiStaticDeflectionThroughTheImpact) {
+TEST(StiffAluminiumBaffle, StaysNearItsQuasiStaticDeflectionThroughTheImpact) {
   EXPECT_LT(aluminium_runs().subcycled.tip_peak, 3e-5);
 }
 
 // Targets: at rest over a longer run (measured with `previous_mean` + zero to 0.7 s: 29 um, and
 // growing), and the coupling creating less than 2 % of the work exchanged, as on the compliant
 // baffles (measured 283-287 %; `implicit` -0.6 %). ~70 s.
-TEST(Stability, DISABLED_StiffAluminiumBaffleStaysNearRestAndCreatesLittleEnergy) {
+TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
   TempDir out("stability_aluminium_long");
   auto sets = kAluminium;
   sets.insert(sets.end(),
