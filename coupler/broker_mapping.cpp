@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coupler/wire.hpp"
+
 namespace coupler::broker_detail {
 
 namespace {
@@ -85,16 +87,9 @@ InterfaceMapper::InterfaceMapper(const std::optional<MappingConfig>& config,
   fluid_volumes_ = to_vector(f.volumes());
   solid_positions_ = solid_reference_;
   fluid_positions_ = fluid_reference_;
-  if (solid_ids_ == fluid_ids_ && solid_reference_ == fluid_reference_ &&
-      to_vector(first.volumes()) == fluid_volumes_) {
-    return;  // the points match: nothing to map
-  }
-  if (!config) {
-    throw std::invalid_argument(
-        "the solid declared its own interface points (fluid_points in its kinematics), but the "
-        "scene chooses no mapping: set coupling.mapping: {method: radial_basis | "
-        "nearest_neighbour}");
-  }
+  const std::optional<std::string> unmapped = wire::unmapped_fluid_points(first);
+  if (!unmapped) return;  // the points match: nothing to map
+  if (!config) throw std::invalid_argument(*unmapped);
   method_ = config->method;
   const auto start = Clock::now();
   map_.emplace(config->method, solid_reference_, fluid_reference_, dimension_,

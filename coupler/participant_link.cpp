@@ -214,28 +214,6 @@ void Participant::Impl::pump_locked(std::chrono::milliseconds timeout) {
   if (with_link) drain_direct_locked();
 }
 
-namespace {
-
-template <class A, class B>
-bool same_values(const A& a, const B& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
-}
-
-// The direct link is chosen only when the scene has no coupling.mapping, where the broker
-// accepts a declaration of fluid points only if it is the solid's own points (broker_mapping).
-std::optional<std::string> unmapped_declaration(const fsi::v1::InterfaceKinematics& k) {
-  if (!k.has_fluid_points()) return std::nullopt;
-  const auto& f = k.fluid_points();
-  if (same_values(f.ids(), k.ids()) && same_values(f.positions(), k.positions()) &&
-      same_values(f.volumes(), k.volumes()))
-    return std::nullopt;
-  return "the solid declared its own interface points (fluid_points in its kinematics), but the "
-         "scene chooses no mapping: set coupling.mapping: {method: radial_basis | "
-         "nearest_neighbour}";
-}
-
-}  // namespace
-
 void Participant::Impl::drain_direct_locked() {
   std::vector<std::string> frames;
   try {
@@ -260,7 +238,8 @@ void Participant::Impl::drain_direct_locked() {
     bool grant = false;
     if (role == Role::fluid && e.has_kinematics()) {
       problem = wire::check(e.kinematics());
-      if (!problem) problem = unmapped_declaration(e.kinematics());
+      // The direct link is chosen only when the scene has no coupling.mapping.
+      if (!problem) problem = wire::unmapped_fluid_points(e.kinematics());
       grant = e.kinematics().has_grant();
     } else if (role == Role::solid && e.has_loads()) {
       problem = wire::check(e.loads());

@@ -1,5 +1,6 @@
 #include "coupler/wire.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -79,6 +80,20 @@ std::optional<std::string> check_dimension(std::uint32_t dimension) {
 }
 
 }  // namespace
+
+std::optional<std::string> unmapped_fluid_points(const fsi::v1::InterfaceKinematics& k) {
+  if (!k.has_fluid_points()) return std::nullopt;
+  const auto same = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+  };
+  const auto& f = k.fluid_points();
+  if (same(f.ids(), k.ids()) && same(f.positions(), k.positions()) &&
+      same(f.volumes(), k.volumes()))
+    return std::nullopt;
+  return "the solid declared its own interface points (fluid_points in its kinematics), but the "
+         "scene chooses no mapping: set coupling.mapping: {method: radial_basis | "
+         "nearest_neighbour}";
+}
 
 std::optional<std::string> check(const fsi::v1::InterfaceKinematics& k) {
   // The acceptance of an implicit run's final window carries nothing else.

@@ -27,6 +27,11 @@ const char* body_name(const fsi::v1::Envelope& envelope);
 std::optional<std::string> check(const fsi::v1::InterfaceKinematics& kinematics);
 std::optional<std::string> check(const fsi::v1::InterfaceLoads& loads);
 
+// Whether the kinematics declare interface points of their own (fluid_points) that differ from
+// the solid's points, which only a coupling.mapping can couple. Returns the refusal to give
+// when the scene has no mapping, or nothing if the points match or none are declared.
+std::optional<std::string> unmapped_fluid_points(const fsi::v1::InterfaceKinematics& kinematics);
+
 Grant from_proto(const fsi::v1::StepGrant& grant);
 RunParameters from_proto(const fsi::v1::RunParameters& parameters);
 void to_proto(const RunParameters& parameters, fsi::v1::RunParameters& out);
