@@ -52,15 +52,9 @@ void BrokerState::handle_proposal(Peer& peer, const fsi::v1::StepProposal& p, bo
 
   std::vector<RoleProposal> proposals;
   for (const std::string& role : config.roles) proposals.push_back(pending.at(role).first);
-  WindowGrant grant;
-  try {
-    grant = policy.next(proposals);
-  } catch (const std::exception& err) {
-    abort_run(std::string("no window can be granted: ") + err.what());
-    return;
-  }
-  grants[grant.window] = grant;
-  while (grants.size() > 4) grants.erase(grants.begin());
+  const std::optional<WindowGrant> granted = grant_window(proposals);
+  if (!granted) return;
+  const WindowGrant& grant = *granted;
   for (const std::string& role : config.roles) {
     if (!pending.at(role).second) continue;  // its grant rides on the data it receives next
     send_grant(grant, role);
@@ -69,6 +63,19 @@ void BrokerState::handle_proposal(Peer& peer, const fsi::v1::StepProposal& p, bo
   for (PendingData& data : ungranted) deliver(data, grant);
   ungranted.clear();
   if (on_grant) on_grant(grant);
+}
+
+std::optional<WindowGrant> BrokerState::grant_window(const std::vector<RoleProposal>& proposals) {
+  WindowGrant grant;
+  try {
+    grant = policy.next(proposals);
+  } catch (const std::exception& err) {
+    abort_run(std::string("no window can be granted: ") + err.what());
+    return std::nullopt;
+  }
+  grants[grant.window] = grant;
+  while (grants.size() > 4) grants.erase(grants.begin());
+  return grant;
 }
 
 void BrokerState::send_grant(const WindowGrant& grant, const std::string& role) {
@@ -84,15 +91,9 @@ void BrokerState::send_grant(const WindowGrant& grant, const std::string& role) 
 void BrokerState::grant_fluid_alone() {
   const auto fluid = pending.find("fluid");
   if (fluid == pending.end() || pending.count("solid") > 0 || policy.finished()) return;
-  WindowGrant grant;
-  try {
-    grant = policy.next({fluid->second.first});
-  } catch (const std::exception& err) {
-    abort_run(std::string("no window can be granted: ") + err.what());
-    return;
-  }
-  grants[grant.window] = grant;
-  while (grants.size() > 4) grants.erase(grants.begin());
+  const std::optional<WindowGrant> granted = grant_window({fluid->second.first});
+  if (!granted) return;
+  const WindowGrant& grant = *granted;
   awaiting_solid[grant.window] = grant;
   pending.erase(fluid);
   WindowGrant to_fluid = grant;

@@ -130,6 +130,9 @@ struct BrokerState {
   // --- broker_forwarding.cpp
   void handle_proposal(Peer& peer, const fsi::v1::StepProposal& p, bool standalone);
   // Direct link: grants what can be granted from the proposals in hand (see awaiting_solid).
+  // The policy's next window for these proposals, kept among the recent grants; nothing (and
+  // the run aborted) if none can be granted.
+  std::optional<WindowGrant> grant_window(const std::vector<RoleProposal>& proposals);
   void grant_fluid_alone();
   bool settle_solid(Peer& peer, const fsi::v1::StepProposal& p);
   void send_grant(const WindowGrant& grant, const std::string& role);
