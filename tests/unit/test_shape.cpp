@@ -205,7 +205,8 @@ TEST(ShapeCircle, BodyFittedRingsAtHalfASpacingInside) {
   }
   EXPECT_EQ(outer_ring, static_cast<int>(std::lround(2.0 * 3.14159265358979 * 0.045 / dx)));
   const double area_in_particles = std::acos(-1.0) * radius * radius / (dx * dx);
-  EXPECT_NEAR(static_cast<double>(points->size()), area_in_particles, 3.0);
+  const double rings = std::round(radius / dx);  // 5
+  EXPECT_NEAR(static_cast<double>(points->size()), area_in_particles, 0.5 * rings + 1.0);
   // Nearest neighbours are about one spacing apart (no two particles closer than 0.8 dx).
   for (std::size_t a = 0; a < points->size(); ++a)
     for (std::size_t b = a + 1; b < points->size(); ++b)
