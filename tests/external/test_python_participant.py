@@ -195,6 +195,20 @@ class ThroughFsi(unittest.TestCase):
         self.assertNotEqual(result.returncode, 0)
         self.assertIn("implicit needs protocol version 2", result.stdout + json.dumps(summary))
 
+    def test_an_implicit_run_redoes_windows_and_accepts_the_last(self):
+        # Implicit coupling through the Python client: each window evaluated three times by the
+        # scripted solid (it checks that the loads answer each redo's positions and echo its
+        # iteration), the final window accepted with converged kinematics.
+        result, summary, _ = self.run_fsi("--mode implicit", "{scheme: implicit}")
+        self.assertEqual(result.returncode, 0, result.stdout)
+        solid = summary["participants"]["solid"]["summary"]
+        self.assertEqual(solid["windows"], 20)
+        self.assertEqual(solid["evaluations"], 60)
+        fluid = summary["participants"]["fluid"]["summary"]
+        self.assertEqual(fluid["windows"], 20)
+        self.assertEqual(fluid["redone_evaluations"], 40)  # two redos in each of 20 windows
+        self.assertAlmostEqual(solid["end_time"], 0.02, places=12)
+
     def test_heartbeats_keep_a_long_computation_alive(self):
         # Sleeping 1.5 s against a 0.6 s liveness timeout: without the background thread's
         # heartbeats the broker would end the run ("silent").

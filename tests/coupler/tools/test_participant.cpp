@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -192,49 +193,79 @@ int run_solid(const Options& o, coupler::Participant& p, nlohmann::json& summary
   return 0;
 }
 
+// The stand-in fluid's loads: -position as the pressure force and 0.5 position as the viscous
+// one (or, with --tangential-viscous, the tangential field (-y, x) / 2), echoing the
+// kinematics' iteration.
+coupler::Loads loads_answering(const Options& o, const coupler::Kinematics& k, double time) {
+  coupler::Loads l;
+  l.dimension = k.dimension;
+  l.ids = k.ids;
+  l.time = time;
+  l.iteration = k.iteration;
+  l.pressure_forces.resize(k.positions.size());
+  l.viscous_forces.resize(k.positions.size());
+  for (std::size_t i = 0; i < k.positions.size(); ++i) {
+    l.pressure_forces[i] = -k.positions[i];
+    l.viscous_forces[i] = 0.5 * k.positions[i];
+  }
+  for (std::size_t i = 0; i < k.size() && o.tangential_viscous; ++i) {
+    l.viscous_forces[2 * i] = -0.5 * k.positions[2 * i + 1];
+    l.viscous_forces[2 * i + 1] = 0.5 * k.positions[2 * i];
+  }
+  return l;
+}
+
 int run_fluid(const Options& o, coupler::Participant& p, nlohmann::json& summary) {
   const double dt = o.dt > 0 ? o.dt : 1e-3;
+  // Implicit coupling: the solid may redo a window (same window, iteration > 0); the loads of
+  // each evaluation answer that evaluation's kinematics and echo its iteration.
+  const bool implicit = p.parameters().scheme == "implicit";
   std::uint64_t windows = 0;
+  std::uint64_t redone = 0;
   double t = 0.0;
   double position_error = 0.0;  // largest distance of a point from where the rotation puts it
   LoadTotals totals(o);
+  std::optional<coupler::Kinematics> next;  // implicit: what came after a window's loads
   p.propose(dt, "acoustic");
   for (;;) {
     inject_faults(o, windows);
     const coupler::Grant g = p.wait_grant();
-    const coupler::Kinematics k = p.receive_kinematics();
+    coupler::Kinematics k = next ? std::move(*next) : p.receive_kinematics();
+    next.reset();
     if (g.start != t) throw std::runtime_error("grant does not start where the last one ended");
-    compute_for(o.compute_us);  // the window's steps
     coupler::Loads l;
-    l.dimension = k.dimension;
-    l.ids = k.ids;
-    l.time = g.end;
-    l.pressure_forces.resize(k.positions.size());
-    l.viscous_forces.resize(k.positions.size());
-    for (std::size_t i = 0; i < k.positions.size(); ++i) {
-      l.pressure_forces[i] = -k.positions[i];
-      l.viscous_forces[i] = 0.5 * k.positions[i];
+    for (;;) {                    // the evaluations of this window (one unless implicit)
+      compute_for(o.compute_us);  // the window's steps
+      l = loads_answering(o, k, g.end);
+      if (!implicit) break;
+      if (!g.is_final) p.propose(dt, "acoustic");  // rides on the loads; the last one counts
+      p.send_loads(l);
+      next = p.receive_kinematics();
+      if (next->window != g.window || next->converged) break;  // accepted
+      k = std::move(*next);
+      next.reset();
+      ++redone;
     }
     for (std::size_t i = 0; i < k.size(); ++i) {
       const double x = k.positions[2 * i], y = k.positions[2 * i + 1];
       const double id = static_cast<double>(k.ids[i]);
       position_error = std::max(
           position_error, std::hypot(x - position(id, windows, 0), y - position(id, windows, 1)));
-      if (!o.tangential_viscous) continue;
-      l.viscous_forces[2 * i] = -0.5 * y;
-      l.viscous_forces[2 * i + 1] = 0.5 * x;
     }
     totals.add(windows, k.positions, l);
     t = g.end;
     ++windows;
-    if (!g.is_final) p.propose(dt, "acoustic");
-    p.send_loads(l);
+    if (!implicit) {
+      if (!g.is_final) p.propose(dt, "acoustic");
+      p.send_loads(l);
+    }
     window_done();
     if (g.is_final) break;
   }
   summary["windows"] = windows;
   summary["end_time"] = t;
   summary["max_position_error"] = position_error;
+  if (implicit) summary["redone_evaluations"] = redone;
   return 0;
 }
 
