@@ -2,6 +2,7 @@
 // at spacings coarse enough for CI (each point well under a second of simulation work).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -96,7 +97,14 @@ TEST(StudyRun, TwoPointStudyWritesItsOutputsAndResumesWithoutRerunning) {
   const auto json = nlohmann::json::parse(read_text(out / "results.json"));
   ASSERT_EQ(json["points"].size(), 2u);
   ASSERT_EQ(json["cost_laws"].size(), 1u);
-  EXPECT_GT(json["cost_laws"][0]["wall_vs_particles"]["exponent"].get<double>(), 0.0);
+  // The cost law through two points is the line through them in log-log: its exponent follows
+  // from the table's wall times and particle counts (the times themselves are the machine's,
+  // and on a loaded one the finer run can even be the quicker: not asserted).
+  const auto& law = json["cost_laws"][0]["wall_vs_particles"];
+  const double expected_exponent = std::log(std::stod(rows[2][5]) / std::stod(rows[1][5])) /
+                                   std::log(std::stod(rows[2][8]) / std::stod(rows[1][8]));
+  EXPECT_EQ(law["points"].get<int>(), 2);
+  EXPECT_NEAR(law["exponent"].get<double>(), expected_exponent, 1e-3);
 
   // Each point is an ordinary run with the command beside it.
   const auto point = out / "points" / "dx0.02";
