@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 
+#include "fluid_solver/equation_of_state.hpp"
 #include "fluid_solver/riemann_solver.hpp"
 #include "sph/vector_types.hpp"
 
@@ -17,7 +19,7 @@ using sph::Vec;
 // the projection is taken along the pair itself, p_a^d = p_i + rho_i (g - dv_a/dt) . (r_a - r_i),
 // the exact hydrostatic difference for any wall orientation and with no normal needed at
 // corners; and the max(0, .) that keeps a wall from pulling on the fluid is applied to the
-// resulting pressure instead (p_a^d >= p_floor, the EoS's zero gauge pressure). With the clamp on
+// resulting pressure instead (p_a^d >= p_floor, see dummy_pressure_floor). With the clamp on
 // the projection, a side wall's particles above a fluid particle took p_i instead of the lower
 // hydrostatic value and pushed the water next to the wall upwards, driving a spurious
 // circulation of 5-8 % of sqrt(g H) in a tank at rest.
@@ -28,6 +30,20 @@ double dummy_pressure(double pressure_i, double density_i, double distance, cons
   const double extrapolated =
       pressure_i + density_i * distance * (gravity - boundary_acceleration).dot(e_ia);
   return std::max(extrapolated, pressure_floor);
+}
+
+// The floor of Eq. 18's dummy pressure. A fluid with a free surface has the EoS's zero gauge
+// pressure p_b at its surface, and a wall must not pull on it (Eq. 18's max(0, .)): p_a^d >= p_b.
+// A confined fluid (no free surface: channels, periodic boxes) has its pressure fixed only up to
+// a constant, by an outlet or the initial state, and is in tension wherever the flow's pressure
+// dips below that level (the sides and the wake of a body, the rarefaction phase of an acoustic
+// wave); a wall that stays at zero gauge pressure next to it pushes the fluid away and tears it
+// off: measured in configs/channel_cylinder.yaml with p_b = 0, density down to 0.79 next to the
+// channel walls and the cylinder with the floor, 0.954 without it (c_D 6.35 against 6.07 over
+// [4, 6] s; tests/fluid/test_cylinder_drag.cpp). So the floor applies to free-surface fluids
+// only.
+inline double dummy_pressure_floor(const WeaklyCompressibleEos& eos, bool free_surface) {
+  return free_surface ? eos.background_pressure : -std::numeric_limits<double>::infinity();
 }
 
 // Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the

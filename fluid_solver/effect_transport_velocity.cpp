@@ -2,9 +2,13 @@
 // after Zhang, Hu & Adams (2017b): once per advection step each interior particle moves by
 //   dr_i = -coefficient h^2 sum_j V_j grad_i W_ij,
 // down the gradient of the particle number density, which keeps the distribution uniform and
-// removes the tensile clumping of long low-Reynolds runs. Particles whose kernel sum is below
-// 95 % of a full lattice's sit near a free surface and are left alone (shifting them would push
-// them out of the fluid).
+// removes the tensile clumping of long low-Reynolds runs. In a fluid with a free surface
+// (the free_surface effect), particles whose kernel sum is below 95 % of a full lattice's sit
+// near the surface and are left alone (shifting them would push them out of the fluid). A
+// confined fluid has no surface, and there a sum that low is a void opening in the fluid, the
+// one place the shifting must act: left alone, voids grew behind the cylinder of
+// configs/channel_cylinder.yaml at p_b = 0 (density down to 0.79, c_D 11.06 over [2, 4] s; with
+// every particle shifted c_D 7.44, the same scene and run otherwise).
 #include <tbb/parallel_for.h>
 
 #include "fluid_solver/fluid_effects_builtin.hpp"
@@ -27,6 +31,7 @@ class TransportVelocityEffect : public FluidEffect<D> {
     const double h = system.kernel().h();
     const double sigma0 = system.reference_number_density();
     const double rho0 = f.eos.reference_density;
+    const bool free_surface = system.free_surface_density;
     shift_.resize(f.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 512), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
@@ -46,7 +51,8 @@ class TransportVelocityEffect : public FluidEffect<D> {
             sigma += volume[list.index[p]] * list.kernel_value[p];
           }
         }
-        shift_[i] = sigma < 0.95 * sigma0 ? Vec<D>::Zero() : Vec<D>(coefficient_ * h * h * sum);
+        shift_[i] = free_surface && sigma < 0.95 * sigma0 ? Vec<D>::Zero()
+                                                          : Vec<D>(coefficient_ * h * h * sum);
       }
     });
     for (std::size_t i = 0; i < f.size(); ++i) f.position[i] += shift_[i];

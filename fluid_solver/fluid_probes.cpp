@@ -175,9 +175,10 @@ std::unique_ptr<FluidProbe<D>> make_fluid_probe(const sph::SceneNode& node, doub
   const std::string name = node.get<std::string>("name");
   // Published data to draw with this probe; read by scripts/plot_probes.py, not by the solver.
   if (node.has("reference")) node.child("reference").accept_subtree();
-  const std::string type = node.get_choice(
-      "type", {"front", "wall_pressure", "kinetic_energy", "point_pressure", "max_speed", "mass",
-               "outside", "density_range", "force_coefficients", "mean_velocity"});
+  const std::string type =
+      node.get_choice("type", {"front", "wall_pressure", "kinetic_energy", "point_pressure",
+                               "max_speed", "mass", "outside", "density_range",
+                               "force_coefficients", "mean_velocity", "recirculation_length"});
   if (auto flow = make_flow_probe<D>(node, type, boundary_names)) return flow;
   if (type == "front") {
     const int axis = node.get_int_in_range_or("axis", 0, D - 1, 0);

@@ -102,6 +102,52 @@ class MeanVelocityProbe : public FluidProbe<D> {
   sph::ShapePtr<D> region_;
 };
 
+// recirculation_length: the length of the recirculation zone behind a body along a line, from
+// Schaefer & Turek 1996's L_a = x_r - x_e (x_e the body's rear end, x_r the end of the zone, where
+// the streamwise velocity on the axis turns from backwards to forwards). The velocity is
+// Shepard-interpolated from the fluid particles at `samples` points evenly spaced from `from`
+// (the rear end) to `to`; x_r is the last point where the velocity along (to - from) turns
+// positive, linearly interpolated between samples (the last, not the first: the few particles
+// at the rear end of a staircase body can move forwards, measured +0.05 m/s at D/dx = 10); 0 if
+// it is nowhere negative, the full distance if it is still negative at `to`.
+template <int D>
+class RecirculationLengthProbe : public FluidProbe<D> {
+ public:
+  RecirculationLengthProbe(std::string name, Vec<D> from, Vec<D> to, int samples)
+      : FluidProbe<D>(std::move(name)), from_(from), to_(to), samples_(samples) {}
+  std::vector<std::string> columns() const override { return {"length"}; }
+  std::vector<double> sample(FluidSystem<D>& system) override {
+    const Vec<D> axis = (to_ - from_).normalized();
+    const double span = (to_ - from_).norm();
+    const double step = span / (samples_ - 1);
+    double after = 0.0;  // the velocity at the sample after the current one
+    for (int k = samples_ - 1; k >= 0; --k) {
+      const double s = step * k;
+      const double u = shepard_velocity(system, Vec<D>(from_ + s * axis)).dot(axis);
+      if (u <= 0.0) return {k == samples_ - 1 ? span : s + step * (-u) / (after - u)};
+      after = u;
+    }
+    return {0.0};
+  }
+
+ private:
+  static Vec<D> shepard_velocity(const FluidSystem<D>& system, const Vec<D>& point) {
+    const FluidBody<D>& f = system.fluid();
+    Vec<D> weighted = Vec<D>::Zero();
+    double weight = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double w =
+          system.kernel().value(system.periodic_box().displacement(point, f.position[i]).norm());
+      weighted += (w * f.volume[i]) * f.velocity[i];
+      weight += w * f.volume[i];
+    }
+    return weight > 0.0 ? Vec<D>(weighted / weight) : Vec<D>::Zero();
+  }
+
+  Vec<D> from_, to_;
+  int samples_;
+};
+
 }  // namespace
 
 template <int D>
@@ -115,6 +161,11 @@ std::unique_ptr<FluidProbe<D>> make_flow_probe(const sph::SceneNode& node, const
     return std::make_unique<ForceCoefficientsProbe<D>>(
         name, static_cast<std::size_t>(it - boundary_names.begin()),
         node.get_positive("reference_length"), node.get_positive("reference_speed"));
+  }
+  if (type == "recirculation_length") {
+    return std::make_unique<RecirculationLengthProbe<D>>(
+        name, node.get_vec<D>("from"), node.get_vec<D>("to"),
+        node.get_int_in_range_or("samples", 2, 100000, 101));
   }
   if (type == "mean_velocity")
     return std::make_unique<MeanVelocityProbe<D>>(name, sph::parse_shape<D>(node.child("region")));

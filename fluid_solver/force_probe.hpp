@@ -12,7 +12,8 @@ namespace fluid {
 
 // type force_coefficients: {wall, reference_length, reference_speed}. Columns cd, cl, fx, fy.
 // type mean_velocity: {region}. Columns vx, vy(, vz), n.
-// Returns nullptr if `type` is neither.
+// type recirculation_length: {from, to, samples (101)}. Column length.
+// Returns nullptr if `type` is none of these.
 template <int D>
 std::unique_ptr<FluidProbe<D>> make_flow_probe(const sph::SceneNode& node, const std::string& type,
                                                const std::vector<std::string>& boundary_names);

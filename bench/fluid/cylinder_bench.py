@@ -60,6 +60,13 @@ def main():
             summary = json.load(f)
         force = read(os.path.join(out, "probes", "cylinder_force.csv"))
         density = read(os.path.join(out, "probes", "density.csv"))
+        probes = os.path.join(out, "probes")
+        extra = os.path.exists(os.path.join(probes, "recirculation.csv"))
+        if extra:
+            front = read(os.path.join(probes, "pressure_front.csv"))
+            rear = read(os.path.join(probes, "pressure_rear.csv"))
+            dp = [{"t": a["t"], "dp": a["p"] - b["p"]} for a, b in zip(front, rear)]
+            recirculation = read(os.path.join(probes, "recirculation.csv"))
     print(f"dx = {args.dx} (D/dx = {0.1 / args.dx:.0f}) {' '.join(args.set)}")
     print(f"  particles {json.dumps(summary['particles'])}, wall {summary['wall_seconds']:.1f} s, "
           f"CPU {cpu.ru_utime + cpu.ru_stime:.1f} s on {args.threads} thread(s)")
@@ -72,6 +79,11 @@ def main():
         print(f"  t in [{t0:g}, {t0 + args.average:g}] s: c_D = {cd:.4f} +- {cd_std:.2f} "
               f"({100 * (cd / 5.58 - 1):+.1f} % of 5.58; viscous {cdv:.3f}, p_b residue left out {cdb:.3f}), c_L = {cl:+.5f} +- {cl_std:.2f} "
               f"(benchmark 0.0106)")
+        if extra:
+            d, d_std = window_stats(dp, "dp", t0, t0 + args.average)
+            la, la_std = window_stats(recirculation, "length", t0, t0 + args.average)
+            print(f"      dp = {d:.4f} +- {d_std:.3f} Pa (benchmark 0.1172-0.1176), "
+                  f"L_a = {la:.4f} +- {la_std:.4f} m (benchmark 0.0842-0.0852)")
         t0 += args.average
     late = [r for r in density if r["t"] >= 2.0]
     if late:
