@@ -40,7 +40,7 @@ def main():
                                                          "fluid_solver"))
     parser.add_argument("--scene", default=os.path.join(ROOT, "configs", "channel_cylinder.yaml"))
     parser.add_argument("--dx", type=float, default=0.005)
-    parser.add_argument("--end", type=float, default=8.0)
+    parser.add_argument("--end", type=float, default=6.0)
     parser.add_argument("--average", type=float, default=2.0)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--set", action="append", default=[], help="a further scene override")

@@ -36,8 +36,13 @@ double decay_rate(const std::map<std::string, std::vector<double>>& csv, double 
 // 6 % from elsewhere. Controlled runs at 1/80 (one change each): the Riemann solver's limited
 // dissipation switched off +4.5 %; shifting with the first-order velocity correction
 // v += (dr . grad) v +5.7 %; shifting coefficient 0.25 instead of 0.5 +12.7 % (the lattice tears).
-// The remaining ~4.5 % is not isolated. Kept as the target; a viscous term with a wrong factor,
-// or lattice tearing at the stagnation points, gives errors of 45 % or more.
+// More controlled runs at 1/80 (one change each from the scene): background pressure p_b =
+// rho U^2 +19.8 %, 5 rho U^2 +115 % (the dissipation that drove the cylinder channel's excess drag,
+// tests/fluid/test_cylinder_drag.cpp; the scene has p_b = 0, so not the cause here); every
+// particle shifted, none skipped for a low kernel sum, +6.15 %; continuity instead of the
+// density summation +34.3 %; c = 20 instead of 10 +4.5 %. The remaining ~4.5 % (at c = 10) is
+// not isolated. Kept as the target; a viscous term with a wrong factor, or lattice tearing at
+// the stagnation points, gives errors of 45 % or more.
 TEST(TaylorGreenValidation, DISABLED_KineticEnergyDecaysAtTheExactRate) {
   TempDir out("taylor_green");
   const auto run = run_scene("fluid_solver", config("taylor_green.yaml"), out.path(),
