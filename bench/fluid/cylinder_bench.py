@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Schaefer & Turek 1996 2D-1 (Re = 20 flow past a cylinder in a channel) at a finer spacing.
 
-Runs configs/channel_cylinder.yaml (or --scene) at --dx (default 0.005 m, D/dx = 20) with any
-further --set overrides, and prints the time means of the drag and lift coefficients over
-consecutive windows of --average seconds (the last one is the result) against the benchmark's
-c_D = 5.58 and c_L = 0.0106, the density range after t = 2 s, the particle count, the wall time
-and the CPU time. Asserts nothing. The experiments of the cylinder test's comment were run with
-it, e.g. `cylinder_bench.py --dx 0.01 --set fluids.0.background_pressure=2`.
+Runs configs/channel_cylinder.yaml (or --scene) at --dx (default 0.005 m, D/dx = 20) to --end
+(default 6 s) with any further --set overrides, and prints the time means of the drag and lift
+coefficients over consecutive windows of --average seconds (the last one is the result) against
+the benchmark's c_D = 5.58 and c_L = 0.0106, the pressure difference p(0.15, 0.2) - p(0.25, 0.2)
+against 0.1174 Pa and the recirculation length against 0.0847 m (when the scene has the
+pressure_front, pressure_rear and recirculation probes), the density range after t = 2 s, the
+particle count, the wall time and the CPU time. Asserts nothing. The experiments of the cylinder
+test's comment were run with it, e.g. `cylinder_bench.py --dx 0.01 --set
+fluids.0.background_pressure=0.2`.
 """
 import argparse
 import csv
