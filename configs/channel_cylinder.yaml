@@ -29,7 +29,8 @@ fluids:
     max_speed: 0.5          # c = 5 m/s: 10 times the largest speed, about 1.5 U_m
     # No background pressure: in the momentum pairs it dissipates (c_D 8.17 at p_b = 1 Pa, 6.07
     # at 0; fluid_solver/equation_of_state.hpp). The wake's tension is carried by the walls (no
-    # dummy-pressure floor in a confined fluid) and its voids closed by the shifting.
+    # dummy-pressure floor) and its voids closed by the shifting.
+    wall_tension: true
     effects:
       viscosity: {dynamic_viscosity: 0.001}
       transport_velocity: {coefficient: 0.5}

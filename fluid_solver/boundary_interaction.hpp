@@ -32,18 +32,20 @@ double dummy_pressure(double pressure_i, double density_i, double distance, cons
   return std::max(extrapolated, pressure_floor);
 }
 
-// The floor of Eq. 18's dummy pressure. A fluid with a free surface has the EoS's zero gauge
-// pressure p_b at its surface, and a wall must not pull on it (Eq. 18's max(0, .)): p_a^d >= p_b.
-// A confined fluid (no free surface: channels, periodic boxes) has its pressure fixed only up to
-// a constant, by an outlet or the initial state, and is in tension wherever the flow's pressure
-// dips below that level (the sides and the wake of a body, the rarefaction phase of an acoustic
-// wave); a wall that stays at zero gauge pressure next to it pushes the fluid away and tears it
-// off: measured in configs/channel_cylinder.yaml with p_b = 0, density down to 0.79 next to the
-// channel walls and the cylinder with the floor, 0.954 without it (c_D 6.35 against 6.07 over
-// [4, 6] s; tests/fluid/test_cylinder_drag.cpp). So the floor applies to free-surface fluids
-// only.
-inline double dummy_pressure_floor(const WeaklyCompressibleEos& eos, bool free_surface) {
-  return free_surface ? eos.background_pressure : -std::numeric_limits<double>::infinity();
+// The floor of Eq. 18's dummy pressure: p_a^d >= p_b, the EoS's zero gauge pressure, so that a
+// wall never pulls on the fluid (Eq. 18's max(0, .)), as a free surface needs; or none, with the
+// fluid key `wall_tension: true`, for a confined fluid whose pressure is fixed only up to a
+// constant (by an outlet or the initial state) and is in tension wherever the flow's pressure
+// dips below that level (the sides and the wake of a body): a wall that stays at zero gauge
+// pressure next to it pushes the fluid away and tears it off. Measured in
+// configs/channel_cylinder.yaml with p_b = 0: density down to 0.79 next to the channel walls and
+// the cylinder with the floor, 0.954 without it (c_D 6.35 against 6.07 over [4, 6] s;
+// tests/fluid/test_cylinder_drag.cpp). Not the default for every confined fluid: without the
+// floor the acoustic channel of tests/fluid/test_open_boundary_reflection.cpp (p_b = 2 Pa) gave a
+// prescribed-velocity inlet's reflection of +3.2 instead of +1.3 (1 for a closed end), not
+// explained yet.
+inline double dummy_pressure_floor(const WeaklyCompressibleEos& eos, bool walls_carry_tension) {
+  return walls_carry_tension ? -std::numeric_limits<double>::infinity() : eos.background_pressure;
 }
 
 // Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the

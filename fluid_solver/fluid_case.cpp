@@ -203,6 +203,12 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
   }
 
   c.effects = build_fluid_effects<D>(fluids[0].child("effects"), *c.system);
+  // Walls that carry a confined fluid's tension (boundary_interaction.hpp, dummy_pressure_floor).
+  c.system->wall_tension = fluids[0].get_or<bool>("wall_tension", false);
+  if (c.system->wall_tension && c.system->free_surface_density)
+    fluids[0].fail_at("wall_tension",
+                      "a fluid with a free surface must not pull on walls (remove "
+                      "wall_tension or the free_surface effect)");
   // Open boundaries act last in every hook: they overwrite the buffer particles' states.
   auto open_boundaries = build_open_boundaries<D>(root, *c.system, c.domain);
   c.open_boundaries = !open_boundaries.empty();

@@ -139,7 +139,7 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     f.position[i] += f.velocity[i] * half;
   });
 
-  const double p_floor = dummy_pressure_floor(f.eos, free_surface_density);
+  const double p_floor = dummy_pressure_floor(f.eos, wall_tension);
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     if (boundaries_[b]->moving) reaction_pair_force_[b].resize(boundary_pairs_[b].pairs());
   }
@@ -304,7 +304,7 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall, bool viscous_
   pair_pressure_.resize(list.pairs());
   const double h = kernel_.h();
   const double eta = f.dynamic_viscosity * f.viscous_normalisation;  // as the viscosity effect's
-  const double p_floor = dummy_pressure_floor(f.eos, free_surface_density);
+  const double p_floor = dummy_pressure_floor(f.eos, wall_tension);
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];

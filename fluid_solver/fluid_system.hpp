@@ -42,6 +42,7 @@ class FluidSystem {
   // Settings that effects switch on.
   Vec<D> gravity = Vec<D>::Zero();
   bool free_surface_density = false;  // density re-initialisation with free-surface correction
+  bool wall_tension = false;  // walls carry the fluid's tension: no floor on Eq. 18 (scene key)
 
   // --- advection step -------------------------------------------------------------------
   // Re-bins particles and rebuilds all pair lists with their kernel values. Every

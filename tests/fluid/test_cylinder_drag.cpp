@@ -63,7 +63,7 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 // that dissipates. The same on Taylor-Green (tests/fluid/test_taylor_green_validation.cpp, no
 // walls, p_b = 0 there): decay +6.0 % at p_b = 0, +19.8 % at p_b = rho U^2, +115 % at 5 rho U^2;
 // here p_b = 1 Pa was 25 rho U^2. p_b = 0 needs the walls to carry the wake's tension (no
-// dummy-pressure floor in a confined fluid, fluid_solver/boundary_interaction.hpp).
+// dummy-pressure floor: the fluid key wall_tension, fluid_solver/boundary_interaction.hpp).
 // Earlier (p_b = 1, 0.5 s ramp, means over [2, 4] s): c = 10 8.26; transport_velocity 0.2 7.15;
 // no Riemann dissipation 6.74; body-fitted circle (with a 2 s linear ramp) 9.21 against 8.42;
 // D/dx = 20 7.76.

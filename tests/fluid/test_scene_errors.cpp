@@ -57,7 +57,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "reaches outside the domain"},
         BadScene{"overlapping_bodies", "upper: [0.3, 0.0]", "upper: [0.3, 0.05]",
                  "overlaps body 'floor'"},
-        BadScene{"yaml_syntax", "fluids:\n", "fluids: [\n", "scene.yaml:"}),
+        BadScene{"yaml_syntax", "fluids:\n", "fluids: [\n", "scene.yaml:"},
+        BadScene{"wall_tension_with_free_surface", "    effects:\n",
+                 "    wall_tension: true\n    effects:\n      free_surface: {}\n",
+                 "fluids[0].wall_tension"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(SceneErrors, BadOverrideNamesTheSetText) {
