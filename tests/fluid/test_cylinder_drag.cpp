@@ -32,17 +32,20 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 // Measured (bench/fluid/cylinder_bench.py --dx 0.01 --end 6, means over [4, 6] s; the benchmark's
 // pressure difference dp = p(0.15, 0.2) - p(0.25, 0.2) = 0.1174 Pa and recirculation length
 // L_a = 0.0847 m from the point_pressure and recirculation_length probes):
-//   scene as given: c_D 6.07 (+8.8 %, std 0.92, viscous part 1.56), c_L -0.19 (std 0.84),
-//   dp 0.128 Pa (+9 %), L_a 0.074 m (-12 %), density 0.954-1.031.
-//   D/dx = 20 (39,044 fluid particles, 204 in the cylinder; 221 s of CPU to 6 s): c_D 5.91
-//   (+5.9 %, std 0.60, viscous 1.73), c_L -0.05 (std 0.51), dp 0.113 Pa (-3.5 %), L_a 0.0815 m
-//   (-3.8 %), density 0.958-1.029: the errors now fall with the spacing.
-//   c = 10 (max_speed 1.0): c_D 6.98 (std 1.32) with dp 0.125 Pa and L_a 0.078 m closer to the
-//   benchmark: the pressure force on the staircase body grows with c^2 where the flow does not.
-// The three reference quantities are off in the same direction, as for a lower Reynolds number:
-// the flow itself, not the force probe, has a remaining excess of dissipation. c_L is the noise
-// of the channel's standing acoustic wave (std 0.84 against 0.0106). Not yet within 5 %: kept as
-// the target.
+//   scene as given: c_D 6.24 (+11.9 %, std 0.69, viscous part 1.57), c_L -0.18 (std 1.02),
+//   dp 0.117 Pa (-0.1 %), L_a 0.075 m (-12 %), density 0.951-1.036; 21.8 s of CPU.
+//   D/dx = 20 (39,044 fluid particles, 204 in the cylinder; 206 s of CPU): c_D 5.82 (+4.3 %,
+//   std 0.49, viscous 1.72), c_L -0.03 (std 0.53), dp 0.114 Pa (-2.6 %), L_a 0.0798 m (-5.8 %),
+//   density 0.946-1.033: the errors now fall with the spacing.
+// (The runs below were made before the open boundaries sampled the buffers' pressure from the
+// density, 4211940; the scene as given then gave c_D 6.07, dp 0.128, L_a 0.074, and 5.91, 0.113,
+// 0.0815 at D/dx = 20.)
+//   c = 10 (max_speed 1.0): c_D 6.98 (std 1.32) while dp 0.125 Pa and L_a 0.078 m moved towards
+//   the benchmark: the force on the staircase body depends on c where the flow hardly does (not
+//   isolated).
+// At the test's spacing c_D and L_a are off as for a lower Reynolds number; c_L is the noise of the
+// channel's standing acoustic wave (std about 1 against 0.0106). Not within 5 % at D/dx = 10 (it
+// is at 20, +4.3 %, but with c_L's sign still noise): kept as the target.
 //
 // How it got here from c_D 7.50 (+34 %; dp 0.178 Pa, +52 %; L_a 0.033 m, -61 %): controlled
 // runs, one change each from the row above it unless said, D/dx = 10:
