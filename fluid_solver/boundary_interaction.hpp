@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 
+#include "fluid_solver/equation_of_state.hpp"
 #include "fluid_solver/riemann_solver.hpp"
 #include "sph/vector_types.hpp"
 
@@ -17,7 +19,7 @@ using sph::Vec;
 // the projection is taken along the pair itself, p_a^d = p_i + rho_i (g - dv_a/dt) . (r_a - r_i),
 // the exact hydrostatic difference for any wall orientation and with no normal needed at
 // corners; and the max(0, .) that keeps a wall from pulling on the fluid is applied to the
-// resulting pressure instead (p_a^d >= p_floor, the EoS's zero gauge pressure). With the clamp on
+// resulting pressure instead (p_a^d >= p_floor, see dummy_pressure_floor). With the clamp on
 // the projection, a side wall's particles above a fluid particle took p_i instead of the lower
 // hydrostatic value and pushed the water next to the wall upwards, driving a spurious
 // circulation of 5-8 % of sqrt(g H) in a tank at rest.
@@ -28,6 +30,22 @@ double dummy_pressure(double pressure_i, double density_i, double distance, cons
   const double extrapolated =
       pressure_i + density_i * distance * (gravity - boundary_acceleration).dot(e_ia);
   return std::max(extrapolated, pressure_floor);
+}
+
+// The floor of Eq. 18's dummy pressure: p_a^d >= p_b, the EoS's zero gauge pressure, so that a
+// wall never pulls on the fluid (Eq. 18's max(0, .)), as a free surface needs; or none, with the
+// fluid key `wall_tension: true`, for a confined fluid whose pressure is fixed only up to a
+// constant (by an outlet or the initial state) and is in tension wherever the flow's pressure
+// dips below that level (the sides and the wake of a body): a wall that stays at zero gauge
+// pressure next to it pushes the fluid away and tears it off. Measured in
+// configs/channel_cylinder.yaml with p_b = 0: density down to 0.79 next to the channel walls and
+// the cylinder with the floor, 0.954 without it (c_D 6.35 against 6.07 over [4, 6] s;
+// tests/fluid/test_cylinder_drag.cpp). Not the default for every confined fluid: without the
+// floor the acoustic channel of tests/fluid/test_open_boundary_reflection.cpp (p_b = 2 Pa) gave a
+// prescribed-velocity inlet's reflection of +3.2 instead of +1.3 (1 for a closed end), not
+// explained yet.
+inline double dummy_pressure_floor(const WeaklyCompressibleEos& eos, bool walls_carry_tension) {
+  return walls_carry_tension ? -std::numeric_limits<double>::infinity() : eos.background_pressure;
 }
 
 // Eq. 19: dummy velocity mirrored about the boundary velocity, v_a^d = 2 v_a - v_i, so that the

@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Schaefer & Turek 1996 2D-1 (Re = 20 flow past a cylinder in a channel) at a finer spacing.
 
-Runs configs/channel_cylinder.yaml (or --scene) at --dx (default 0.005 m, D/dx = 20) with any
-further --set overrides, and prints the time means of the drag and lift coefficients over
-consecutive windows of --average seconds (the last one is the result) against the benchmark's
-c_D = 5.58 and c_L = 0.0106, the density range after t = 2 s, the particle count, the wall time
-and the CPU time. Asserts nothing. The experiments of the cylinder test's comment were run with
-it, e.g. `cylinder_bench.py --dx 0.01 --set fluids.0.background_pressure=2`.
+Runs configs/channel_cylinder.yaml (or --scene) at --dx (default 0.005 m, D/dx = 20) to --end
+(default 6 s) with any further --set overrides, and prints the time means of the drag and lift
+coefficients over consecutive windows of --average seconds (the last one is the result) against
+the benchmark's c_D = 5.58 and c_L = 0.0106, the pressure difference p(0.15, 0.2) - p(0.25, 0.2)
+against 0.1174 Pa and the recirculation length against 0.0847 m (when the scene has the
+pressure_front, pressure_rear and recirculation probes), the density range after t = 2 s, the
+particle count, the wall time and the CPU time. Asserts nothing. The experiments of the cylinder
+test's comment were run with it, e.g. `cylinder_bench.py --dx 0.01 --set
+fluids.0.background_pressure=0.2`.
 """
 import argparse
 import csv
@@ -40,7 +43,7 @@ def main():
                                                          "fluid_solver"))
     parser.add_argument("--scene", default=os.path.join(ROOT, "configs", "channel_cylinder.yaml"))
     parser.add_argument("--dx", type=float, default=0.005)
-    parser.add_argument("--end", type=float, default=8.0)
+    parser.add_argument("--end", type=float, default=6.0)
     parser.add_argument("--average", type=float, default=2.0)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--set", action="append", default=[], help="a further scene override")
@@ -60,6 +63,13 @@ def main():
             summary = json.load(f)
         force = read(os.path.join(out, "probes", "cylinder_force.csv"))
         density = read(os.path.join(out, "probes", "density.csv"))
+        probes = os.path.join(out, "probes")
+        extra = os.path.exists(os.path.join(probes, "recirculation.csv"))
+        if extra:
+            front = read(os.path.join(probes, "pressure_front.csv"))
+            rear = read(os.path.join(probes, "pressure_rear.csv"))
+            dp = [{"t": a["t"], "dp": a["p"] - b["p"]} for a, b in zip(front, rear)]
+            recirculation = read(os.path.join(probes, "recirculation.csv"))
     print(f"dx = {args.dx} (D/dx = {0.1 / args.dx:.0f}) {' '.join(args.set)}")
     print(f"  particles {json.dumps(summary['particles'])}, wall {summary['wall_seconds']:.1f} s, "
           f"CPU {cpu.ru_utime + cpu.ru_stime:.1f} s on {args.threads} thread(s)")
@@ -72,6 +82,11 @@ def main():
         print(f"  t in [{t0:g}, {t0 + args.average:g}] s: c_D = {cd:.4f} +- {cd_std:.2f} "
               f"({100 * (cd / 5.58 - 1):+.1f} % of 5.58; viscous {cdv:.3f}, p_b residue left out {cdb:.3f}), c_L = {cl:+.5f} +- {cl_std:.2f} "
               f"(benchmark 0.0106)")
+        if extra:
+            d, d_std = window_stats(dp, "dp", t0, t0 + args.average)
+            la, la_std = window_stats(recirculation, "length", t0, t0 + args.average)
+            print(f"      dp = {d:.4f} +- {d_std:.3f} Pa (benchmark 0.1172-0.1176), "
+                  f"L_a = {la:.4f} +- {la_std:.4f} m (benchmark 0.0842-0.0852)")
         t0 += args.average
     late = [r for r in density if r["t"] >= 2.0]
     if late:
