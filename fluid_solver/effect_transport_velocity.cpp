@@ -36,14 +36,14 @@ class TransportVelocityEffect : public FluidEffect<D> {
         for (auto p = pairs.begin(i); p < pairs.end(i); ++p) {
           const double v0 = f.mass[pairs.index[p]] / rho0;
           sum += v0 * pairs.kernel_derivative[p] * pairs.direction[p];
-          sigma += v0 * pairs.kernel_value[p];
+          sigma += v0 * system.kernel().value(pairs.distance[p]);
         }
         for (std::size_t b = 0; b < system.boundaries().size(); ++b) {
           const auto& list = system.boundary_pairs(b);
           const auto& volume = system.boundaries()[b]->volume;
           for (auto p = list.begin(i); p < list.end(i); ++p) {
             sum += volume[list.index[p]] * list.kernel_derivative[p] * list.direction[p];
-            sigma += volume[list.index[p]] * list.kernel_value[p];
+            sigma += volume[list.index[p]] * system.kernel().value(list.distance[p]);
           }
         }
         shift_[i] = sigma < 0.95 * sigma0 ? Vec<D>::Zero() : Vec<D>(coefficient_ * h * h * sum);

@@ -106,12 +106,12 @@ void FluidSystem<D>::density_summation() {
     // V0_j = m_j / rho_0: the reference volumes, so that an undisturbed lattice gives rho_0.
     double sigma = f.mass[i] / rho0 * self;
     for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p)
-      sigma += f.mass[fluid_pairs_.index[p]] / rho0 * fluid_pairs_.kernel_value[p];
+      sigma += f.mass[fluid_pairs_.index[p]] / rho0 * kernel_.value(fluid_pairs_.distance[p]);
     for (std::size_t b = 0; b < boundaries_.size(); ++b) {
       const auto& list = boundary_pairs_[b];
       const auto& volume = boundaries_[b]->volume;
       for (auto p = list.begin(i); p < list.end(i); ++p)
-        sigma += volume[list.index[p]] * list.kernel_value[p];
+        sigma += volume[list.index[p]] * kernel_.value(list.distance[p]);
     }
     if (density_reinitialisation) {
       double rho = rho0 * sigma * inv_sigma0;
@@ -143,6 +143,13 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     if (boundaries_[b]->moving) reaction_pair_force_[b].resize(boundary_pairs_[b].pairs());
   }
+  // Eq. 4's P* of each fluid pair, once per unordered pair: P*(j, i) is P*(i, j) bit for bit
+  // (both velocities and the jump change sign exactly with e_ij, and the averages commute).
+  for_each_unordered_pair<false>([&](std::size_t i, std::uint32_t j, std::uint32_t p) {
+    const Vec<D>& e = fluid_pairs_.direction[p];
+    return riemann_.interface_pressure({f.density[i], f.velocity[i].dot(e), f.pressure[i]},
+                                       {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+  });
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
@@ -154,8 +161,7 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
-      const double p_star = riemann_.interface_pressure(
-          {rho_i, v_i.dot(e), p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      const double p_star = pair_value_[p];
       sum += (f.volume[j] * p_star * fluid_pairs_.kernel_derivative[p]) * e;
     }
     // Eq. 16 divided by m_i: the boundary particles' dummy states (Eqs. 18-19).
@@ -205,11 +211,36 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
 }
 
 template <int D>
+template <bool antisymmetric, class PairTerm>
+void FluidSystem<D>::for_each_unordered_pair(PairTerm&& term) {
+  const auto& list = fluid_pairs_;
+  pair_value_.resize(list.pairs());
+  double* value = pair_value_.data();
+  const std::uint32_t* upper = list.upper.data();
+  const std::uint32_t* mirror = list.mirror.data();
+  const std::uint32_t* index = list.index.data();
+  parallel_particles(fluid_->size(), [&](std::size_t i) {
+    for (auto k = list.upper_offsets[i]; k < list.upper_offsets[i + 1]; ++k) {
+      const std::uint32_t p = upper[k];
+      const double v = term(i, index[p], p);
+      value[p] = v;
+      value[mirror[p]] = antisymmetric ? -v : v;
+    }
+  });
+}
+
+template <int D>
 void FluidSystem<D>::density_relaxation(double dt) {
   FluidBody<D>& f = *fluid_;
   const double half = 0.5 * dt;
   // (The drift x += v dt/2 was done at the end of pressure_relaxation.)
 
+  // Eq. 4's U* of each fluid pair, once per unordered pair: U*(j, i) = -U*(i, j) bit for bit.
+  for_each_unordered_pair<true>([&](std::size_t i, std::uint32_t j, std::uint32_t p) {
+    const Vec<D>& e = fluid_pairs_.direction[p];
+    return riemann_.interface_velocity({f.density[i], f.velocity[i].dot(e), f.pressure[i]},
+                                       {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+  });
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
@@ -220,8 +251,7 @@ void FluidSystem<D>::density_relaxation(double dt) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double u_i = v_i.dot(e);
-      const double u_star = riemann_.interface_velocity(
-          {rho_i, u_i, p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      const double u_star = pair_value_[p];
       rate += f.volume[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
     }
     // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the
@@ -339,9 +369,10 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall, bool viscous_
   for (std::size_t i = 0; i < f.size(); ++i) {
     for (auto p = list.begin(i); p < list.end(i); ++p) {
       const std::uint32_t a = list.index[p];
+      const double w = kernel_.value(list.distance[p]);
       wall.force[a] += pair_force_[p];
-      wall.pressure[a] += pair_pressure_[p] * list.kernel_value[p];
-      weight[a] += list.kernel_value[p];
+      wall.pressure[a] += pair_pressure_[p] * w;
+      weight[a] += w;
     }
   }
   for (std::size_t a = 0; a < wall.size(); ++a)

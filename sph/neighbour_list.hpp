@@ -16,10 +16,19 @@ template <int D>
 struct NeighbourList {
   std::vector<std::uint32_t> offsets;  // size targets + 1; pairs of i are offsets[i]..offsets[i+1]
   std::vector<std::uint32_t> index;    // source particle j
-  std::vector<double> distance;        // |x_j - x_i|
-  std::vector<double> kernel_value;    // W(r_ij)
+  std::vector<double> distance;        // |x_j - x_i|; W(r_ij) is Kernel::value(distance[p])
   std::vector<double> kernel_derivative;  // dW/dr (r_ij), <= 0
   std::vector<Vec<D>> direction;          // e_ij = (x_j - x_i) / r_ij, unit vector from i to j
+
+  // Lists of a set with itself (build_neighbour_list with same_set) pair every (i, j) with its
+  // (j, i): mirror[p] is the slot of (j, i) in j's row, and upper[upper_offsets[i]] ..
+  // upper[upper_offsets[i + 1]] are the slots of i's row with j > i, each unordered pair once.
+  // A pass evaluates a symmetric pair term once over `upper`, writes it to both slots, and sums
+  // the slots in row order: the same sums, in the same order, as evaluating it per slot
+  // (bench/README.md). Empty for lists of two sets.
+  std::vector<std::uint32_t> mirror;
+  std::vector<std::uint32_t> upper_offsets;
+  std::vector<std::uint32_t> upper;
 
   std::size_t targets() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pairs() const { return index.size(); }
@@ -50,8 +59,8 @@ void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& tar
                           const Kernel<D>& kernel, const PeriodicBox<D>& box, bool same_set);
 
 // The same search for any radius (the grid must have been built for at least that radius),
-// without the kernel data: offsets, index, distance and direction only, kernel_value and
-// kernel_derivative left empty. For pairings that are not kernel sums: the solid's reference
+// without the kernel data: offsets, index, distance and direction only, kernel_derivative
+// left empty. For pairings that are not kernel sums: the solid's reference
 // pairs and its contact candidates.
 template <int D>
 void find_neighbours(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,
