@@ -24,6 +24,21 @@ void parallel_particles(std::size_t n, Body&& body) {
   });
 }
 
+// Two pairs' a . e side by side, [a0 . e0, a1 . e1], with Eigen's order of the dot product's
+// sum (component 0 first), so each lane is the bits of Vec::dot.
+template <int D>
+Pack2 dots(const Vec<D>& a0, const Vec<D>& a1, const Vec<D>& e0, const Vec<D>& e1) {
+  Pack2 s = Pack2::of(a0[0], a1[0]) * Pack2::of(e0[0], e1[0]);
+  for (int k = 1; k < D; ++k) s = s + Pack2::of(a0[k], a1[k]) * Pack2::of(e0[k], e1[k]);
+  return s;
+}
+
+// The fluid's state of two neighbours j0, j1, side by side.
+template <int D>
+Pack2 pair_of(const std::vector<double>& field, std::uint32_t j0, std::uint32_t j1) {
+  return Pack2::of(field[j0], field[j1]);
+}
+
 }  // namespace
 
 template <int D>
@@ -143,13 +158,6 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     if (boundaries_[b]->moving) reaction_pair_force_[b].resize(boundary_pairs_[b].pairs());
   }
-  // Eq. 4's P* of each fluid pair, once per unordered pair: P*(j, i) is P*(i, j) bit for bit
-  // (both velocities and the jump change sign exactly with e_ij, and the averages commute).
-  for_each_unordered_pair<false>([&](std::size_t i, std::uint32_t j, std::uint32_t p) {
-    const Vec<D>& e = fluid_pairs_.direction[p];
-    return riemann_.interface_pressure({f.density[i], f.velocity[i].dot(e), f.pressure[i]},
-                                       {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
-  });
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
@@ -158,10 +166,29 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     // Eq. 3, momentum: dv_i/dt = -2 sum_j m_j P* / (rho_i rho_j) grad_i W_ij, and
     // grad_i W_ij = -dW/dr e_ij with e_ij from i to j; m_j / rho_j = V_j and the common 2/rho_i
     // is applied once after the sum.
-    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+    // Two pairs at a time (pair_pack.hpp): per pair the same operations as the loop below, and
+    // the terms added in the same order, so the same bits in half the instructions.
+    auto p = fluid_pairs_.begin(i);
+    const BasicRiemannState<Pack2> state_i{Pack2::of(rho_i, rho_i), Pack2(), Pack2::of(p_i, p_i)};
+    for (; p + 1 < fluid_pairs_.end(i); p += 2) {
+      const std::uint32_t j0 = fluid_pairs_.index[p], j1 = fluid_pairs_.index[p + 1];
+      const Vec<D>& e0 = fluid_pairs_.direction[p];
+      const Vec<D>& e1 = fluid_pairs_.direction[p + 1];
+      BasicRiemannState<Pack2> left = state_i;
+      left.velocity = dots<D>(v_i, v_i, e0, e1);
+      const Pack2 p_star = riemann_.interface_pressure<Pack2>(
+          left, {pair_of<D>(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
+                 pair_of<D>(f.pressure, j0, j1)});
+      const Pack2 factor =
+          pair_of<D>(f.volume, j0, j1) * p_star * Pack2::load(&fluid_pairs_.kernel_derivative[p]);
+      sum += factor.first() * e0;
+      sum += factor.second() * e1;
+    }
+    for (; p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
-      const double p_star = pair_value_[p];
+      const double p_star = riemann_.interface_pressure(
+          {rho_i, v_i.dot(e), p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
       sum += (f.volume[j] * p_star * fluid_pairs_.kernel_derivative[p]) * e;
     }
     // Eq. 16 divided by m_i: the boundary particles' dummy states (Eqs. 18-19).
@@ -211,47 +238,40 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
 }
 
 template <int D>
-template <bool antisymmetric, class PairTerm>
-void FluidSystem<D>::for_each_unordered_pair(PairTerm&& term) {
-  const auto& list = fluid_pairs_;
-  pair_value_.resize(list.pairs());
-  double* value = pair_value_.data();
-  const std::uint32_t* upper = list.upper.data();
-  const std::uint32_t* mirror = list.mirror.data();
-  const std::uint32_t* index = list.index.data();
-  parallel_particles(fluid_->size(), [&](std::size_t i) {
-    for (auto k = list.upper_offsets[i]; k < list.upper_offsets[i + 1]; ++k) {
-      const std::uint32_t p = upper[k];
-      const double v = term(i, index[p], p);
-      value[p] = v;
-      value[mirror[p]] = antisymmetric ? -v : v;
-    }
-  });
-}
-
-template <int D>
 void FluidSystem<D>::density_relaxation(double dt) {
   FluidBody<D>& f = *fluid_;
   const double half = 0.5 * dt;
   // (The drift x += v dt/2 was done at the end of pressure_relaxation.)
 
-  // Eq. 4's U* of each fluid pair, once per unordered pair: U*(j, i) = -U*(i, j) bit for bit.
-  for_each_unordered_pair<true>([&](std::size_t i, std::uint32_t j, std::uint32_t p) {
-    const Vec<D>& e = fluid_pairs_.direction[p];
-    return riemann_.interface_velocity({f.density[i], f.velocity[i].dot(e), f.pressure[i]},
-                                       {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
-  });
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i];
     const Vec<D> v_i = f.velocity[i];
     double rate = 0.0;
     // Eq. 3, continuity: d rho_i/dt = 2 rho_i sum_j (m_j/rho_j) (U* - v_i . e_ij) dW/dr.
-    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+    // Two pairs at a time, as in pressure_relaxation.
+    auto p = fluid_pairs_.begin(i);
+    const BasicRiemannState<Pack2> state_i{Pack2::of(rho_i, rho_i), Pack2(), Pack2::of(p_i, p_i)};
+    for (; p + 1 < fluid_pairs_.end(i); p += 2) {
+      const std::uint32_t j0 = fluid_pairs_.index[p], j1 = fluid_pairs_.index[p + 1];
+      const Vec<D>& e0 = fluid_pairs_.direction[p];
+      const Vec<D>& e1 = fluid_pairs_.direction[p + 1];
+      BasicRiemannState<Pack2> left = state_i;
+      left.velocity = dots<D>(v_i, v_i, e0, e1);
+      const Pack2 u_star = riemann_.interface_velocity<Pack2>(
+          left, {pair_of<D>(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
+                 pair_of<D>(f.pressure, j0, j1)});
+      const Pack2 term = pair_of<D>(f.volume, j0, j1) * (u_star - left.velocity) *
+                         Pack2::load(&fluid_pairs_.kernel_derivative[p]);
+      rate += term.first();
+      rate += term.second();
+    }
+    for (; p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double u_i = v_i.dot(e);
-      const double u_star = pair_value_[p];
+      const double u_star = riemann_.interface_velocity(
+          {rho_i, u_i, p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
       rate += f.volume[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
     }
     // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the

@@ -123,11 +123,6 @@ class FluidSystem {
 
  private:
   void sort_fluid_by_cell();
-  // pair_value_[p] = term(i, j, p) for every fluid pair with j > i, and the same (or its
-  // negative, antisymmetric) in its mirror slot: a pair term evaluated once per pair. Each slot
-  // is written once, so the values do not depend on the thread count.
-  template <bool antisymmetric, class PairTerm>
-  void for_each_unordered_pair(PairTerm&& term);
 
   std::unique_ptr<FluidBody<D>> fluid_;
   std::vector<std::unique_ptr<BoundaryBody<D>>> boundaries_;
@@ -144,7 +139,6 @@ class FluidSystem {
   sph::NeighbourList<D> fluid_pairs_;
   std::vector<sph::NeighbourList<D>> boundary_pairs_;  // fluid targets, boundary sources
   int configurations_ = 0;
-  std::vector<double> pair_value_;     // per fluid pair: P* or U* of the current pass
   std::vector<Vec<D>> pair_force_;     // scratch of compute_boundary_loads
   std::vector<double> pair_pressure_;  // scratch of compute_boundary_loads
   std::vector<double> pair_weight_;    // scratch of compute_boundary_loads (per boundary particle)

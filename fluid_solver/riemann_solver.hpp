@@ -7,17 +7,22 @@
 
 #include <algorithm>
 
+#include "fluid_solver/pair_pack.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 namespace fluid {
 
-struct RiemannState {
-  double density;
-  double velocity;  // v . e_ij
-  double pressure;
+// T is double, or Pack2 (two pairs side by side, fluid_solver/pair_pack.hpp).
+template <class T>
+struct BasicRiemannState {
+  T density;
+  T velocity;  // v . e_ij
+  T pressure;
 };
+using RiemannState = BasicRiemannState<double>;
 
 class LowDissipationRiemannSolver {
  public:
@@ -30,23 +35,32 @@ class LowDissipationRiemannSolver {
   // for std::min/max mispredicted about half the time (the pressure pass took 2.5 times the
   // density pass; perf annotate in bench/README.md). The same value as std::min/max for every
   // finite input.
-  double limiter(double velocity_jump) const {
+  template <class T>
+  T limiter(T velocity_jump) const {
     return branchless_min(3.0 * branchless_max(velocity_jump, 0.0) * inv_c_, 1.0);
   }
 
   // Eq. 4, second line, with the limiter on the dissipative term:
   // P* = (P_L + P_R)/2 + 1/2 beta rho_bar c (U_L - U_R).
-  double interface_pressure(const RiemannState& left, const RiemannState& right) const {
-    const double jump = left.velocity - right.velocity;
-    const double rho_bar = 0.5 * (left.density + right.density);
+  template <class T>
+  T interface_pressure(const BasicRiemannState<T>& left, const BasicRiemannState<T>& right) const {
+    const T jump = left.velocity - right.velocity;
+    const T rho_bar = 0.5 * (left.density + right.density);
     return 0.5 * (left.pressure + right.pressure) + 0.5 * limiter(jump) * rho_bar * c_ * jump;
+  }
+  double interface_pressure(const RiemannState& left, const RiemannState& right) const {
+    return interface_pressure<double>(left, right);
   }
 
   // Eq. 4, first line: U* = (U_L + U_R)/2 + 1/2 (P_L - P_R) / (rho_bar c).
-  double interface_velocity(const RiemannState& left, const RiemannState& right) const {
-    const double rho_bar = 0.5 * (left.density + right.density);
+  template <class T>
+  T interface_velocity(const BasicRiemannState<T>& left, const BasicRiemannState<T>& right) const {
+    const T rho_bar = 0.5 * (left.density + right.density);
     return 0.5 * (left.velocity + right.velocity) +
            0.5 * (left.pressure - right.pressure) / (rho_bar * c_);
+  }
+  double interface_velocity(const RiemannState& left, const RiemannState& right) const {
+    return interface_velocity<double>(left, right);
   }
 
   double sound_speed() const { return c_; }
@@ -65,6 +79,12 @@ class LowDissipationRiemannSolver {
 #else
     return std::min(a, b);
 #endif
+  }
+  static Pack2 branchless_max(Pack2 a, double b) {
+    return lane_max(a, b);
+  }
+  static Pack2 branchless_min(Pack2 a, double b) {
+    return lane_min(a, b);
   }
 
   double c_;

@@ -9,9 +9,7 @@ namespace sph {
 
 template <int D>
 std::size_t NeighbourList<D>::bytes() const {
-  return (offsets.capacity() + index.capacity() + mirror.capacity() + upper_offsets.capacity() +
-          upper.capacity()) *
-             sizeof(std::uint32_t) +
+  return offsets.capacity() * sizeof(std::uint32_t) + index.capacity() * sizeof(std::uint32_t) +
          (distance.capacity() + kernel_derivative.capacity()) * sizeof(double) +
          direction.capacity() * sizeof(Vec<D>);
 }
@@ -22,39 +20,6 @@ namespace {
 template <int D>
 Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj, const PeriodicBox<D>& box, bool periodic) {
   return periodic ? box.displacement(xi, xj) : Vec<D>(xj - xi);
-}
-
-// mirror, upper_offsets and upper of a list of a set with itself (offsets and index filled).
-template <int D>
-void pair_mirrors(NeighbourList<D>& list, std::size_t blocks, std::size_t block_size) {
-  const std::size_t n = list.targets();
-  list.upper_offsets.assign(n + 1, 0);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    for (std::size_t i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
-      std::uint32_t c = 0;
-      for (auto p = list.begin(i); p < list.end(i); ++p) c += list.index[p] > i;
-      list.upper_offsets[i + 1] = c;
-    }
-  });
-  for (std::size_t i = 0; i < n; ++i) list.upper_offsets[i + 1] += list.upper_offsets[i];
-  list.upper.resize(list.upper_offsets[n]);
-  list.mirror.resize(list.pairs());
-  // Each slot is written once, by the row of its pair's smaller index: no two tasks write the
-  // same slot, whatever the thread count.
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    for (std::size_t i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
-      std::uint32_t k = list.upper_offsets[i];
-      for (auto p = list.begin(i); p < list.end(i); ++p) {
-        const std::uint32_t j = list.index[p];
-        if (j <= i) continue;
-        list.upper[k++] = p;
-        auto q = list.begin(j);
-        while (list.index[q] != i) ++q;  // present: the distance test is symmetric
-        list.mirror[p] = q;
-        list.mirror[q] = p;
-      }
-    }
-  });
 }
 
 // Both searches: the pairs closer than `cutoff`, with the kernel data too when `kernel` is given.
@@ -116,48 +81,26 @@ void search(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,
   list.kernel_derivative.resize(kernel ? pairs : 0);
   list.direction.resize(pairs);
 
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    const auto& in = found[b];
-    std::copy(in.index.begin(), in.index.begin() + in.pairs, list.index.begin() + block_start[b]);
-  });
-  // Kernel lists of a set with itself pair each slot with its mirror, and compute the geometry
-  // once per unordered pair: (j, i) has the same distance and kernel data, and the opposite
-  // direction, bit for bit (x_i - x_j = -(x_j - x_i) exactly; 0 - e keeps the zeros positive,
-  // as x - x is).
-  const bool mirrored = same_set && kernel;
-  if (mirrored) {
-    pair_mirrors(list, blocks, block_size);
-  } else {
-    list.mirror.clear();
-    list.upper_offsets.clear();
-    list.upper.clear();
-  }
-
   // The kept pairs' geometry is computed again from the positions (the same operations, so the
   // same bits) instead of being kept for every candidate in the first pass: the candidates are
   // about twice the pairs, and their scratch shrinks from 28 to 4 bytes each (the coupled
   // baffle's fluid peak RSS 26.4 -> 22.4 MB; no speed difference measurable, bench/README.md).
-  auto geometry = [&](const Vec<D>& xi, std::uint32_t p) {
-    const Vec<D> d = separation<D>(xi, sources[list.index[p]], box, periodic);
-    const double r = std::sqrt(d.squaredNorm());
-    list.distance[p] = r;
-    list.direction[p] = d * (1.0 / r);
-    if (kernel) list.kernel_derivative[p] = kernel->derivative(r);
-  };
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    for (std::size_t i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
-      const Vec<D> xi = targets[i];
-      if (!mirrored) {
-        for (auto p = list.begin(i); p < list.end(i); ++p) geometry(xi, p);
-        continue;
-      }
-      for (auto k = list.upper_offsets[i]; k < list.upper_offsets[i + 1]; ++k) {
-        const std::uint32_t p = list.upper[k];
-        geometry(xi, p);
-        const std::uint32_t q = list.mirror[p];
-        list.distance[q] = list.distance[p];
-        list.direction[q] = Vec<D>::Zero() - list.direction[p];
-        list.kernel_derivative[q] = list.kernel_derivative[p];
+    const auto& in = found[b];
+    std::size_t p = block_start[b];
+    std::size_t k = 0;
+    for (std::size_t t = 0; t < in.count.size(); ++t) {
+      const Vec<D> xi = targets[b * block_size + t];
+      for (std::uint32_t c = 0; c < in.count[t]; ++c, ++k, ++p) {
+        const std::uint32_t j = in.index[k];
+        const Vec<D> d = separation<D>(xi, sources[j], box, periodic);
+        const double r = std::sqrt(d.squaredNorm());
+        list.index[p] = j;
+        list.distance[p] = r;
+        list.direction[p] = d * (1.0 / r);
+        // W is not stored: the sums that need it (once per advection step) take it from the
+        // distance, the same operations on the same bits, for 8 B a pair less.
+        if (kernel) list.kernel_derivative[p] = kernel->derivative(r);
       }
     }
   });

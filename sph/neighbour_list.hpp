@@ -20,16 +20,6 @@ struct NeighbourList {
   std::vector<double> kernel_derivative;  // dW/dr (r_ij), <= 0
   std::vector<Vec<D>> direction;          // e_ij = (x_j - x_i) / r_ij, unit vector from i to j
 
-  // Lists of a set with itself (build_neighbour_list with same_set) pair every (i, j) with its
-  // (j, i): mirror[p] is the slot of (j, i) in j's row, and upper[upper_offsets[i]] ..
-  // upper[upper_offsets[i + 1]] are the slots of i's row with j > i, each unordered pair once.
-  // A pass evaluates a symmetric pair term once over `upper`, writes it to both slots, and sums
-  // the slots in row order: the same sums, in the same order, as evaluating it per slot
-  // (bench/README.md). Empty for lists of two sets.
-  std::vector<std::uint32_t> mirror;
-  std::vector<std::uint32_t> upper_offsets;
-  std::vector<std::uint32_t> upper;
-
   std::size_t targets() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pairs() const { return index.size(); }
   std::uint32_t begin(std::size_t i) const { return offsets[i]; }

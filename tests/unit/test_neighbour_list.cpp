@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -129,59 +128,4 @@ TEST(NeighbourList, FindNeighboursMatchesBruteForceForAnyRadius) {
     EXPECT_EQ(list.pairs(), brute_pairs);
     EXPECT_GT(brute_pairs, targets.size());
   }
-}
-
-// A list of a set with itself pairs every slot with the slot of the same pair seen from the
-// other side, with the same kernel data and the opposite direction bit for bit, and lists each
-// unordered pair once in `upper`: a pass may then evaluate a pair term once and give both
-// particles the very value that evaluating it from each side would have given.
-TEST(NeighbourList, MirrorSlotsHoldTheSamePairFromTheOtherSide) {
-  for (const bool periodic : {false, true}) {
-    const auto x = random_points<2>(1500, 1.0, 9);
-    sph::PeriodicBox<2> box;
-    if (periodic) box = {{0.0, 0.0}, {1.0, 1.0}, {true, false}};
-    const sph::Kernel<2> kernel(sph::KernelType::WendlandC2, 0.03);
-    sph::CellGrid<2> grid;
-    grid.build(x, kernel.support(), box);
-    sph::NeighbourList<2> list;
-    sph::build_neighbour_list(list, x, x, grid, kernel, box, true);
-    ASSERT_EQ(list.mirror.size(), list.pairs());
-    std::vector<int> listed(list.pairs(), 0);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      for (auto k = list.upper_offsets[i]; k < list.upper_offsets[i + 1]; ++k) {
-        const auto p = list.upper[k];
-        ASSERT_TRUE(p >= list.begin(i) && p < list.end(i)) << "slot outside row " << i;
-        EXPECT_GT(list.index[p], i);
-        ++listed[p];
-        ++listed[list.mirror[p]];
-      }
-      for (auto p = list.begin(i); p < list.end(i); ++p) {
-        const auto q = list.mirror[p];
-        const auto j = list.index[p];
-        ASSERT_TRUE(q >= list.begin(j) && q < list.end(j)) << "mirror outside row " << j;
-        EXPECT_EQ(list.index[q], i);
-        EXPECT_EQ(list.mirror[q], p);
-        // Bit for bit what the search computes from j's side (the test's own separation).
-        const sph::Vec<2> d = box.displacement(x[j], x[i]);
-        const double r = std::sqrt(d.squaredNorm());
-        EXPECT_EQ(list.distance[q], r);
-        EXPECT_EQ(list.kernel_derivative[q], kernel.derivative(r));
-        const sph::Vec<2> e = d * (1.0 / r);
-        for (int k = 0; k < 2; ++k) {
-          EXPECT_EQ(list.direction[q][k], e[k]);
-          EXPECT_EQ(std::signbit(list.direction[q][k]), std::signbit(e[k]));
-        }
-      }
-    }
-    for (std::size_t p = 0; p < list.pairs(); ++p) EXPECT_EQ(listed[p], 1) << "slot " << p;
-  }
-  // Lists of two sets have no mirrors.
-  const auto a = random_points<2>(100, 1.0, 10), b = random_points<2>(100, 1.0, 11);
-  sph::CellGrid<2> grid;
-  const sph::Kernel<2> kernel(sph::KernelType::WendlandC2, 0.05);
-  grid.build(b, kernel.support(), sph::PeriodicBox<2>{});
-  sph::NeighbourList<2> list;
-  sph::build_neighbour_list(list, a, b, grid, kernel, sph::PeriodicBox<2>{}, false);
-  EXPECT_TRUE(list.mirror.empty());
-  EXPECT_TRUE(list.upper.empty());
 }
