@@ -34,9 +34,34 @@ Pack2 dots(const Vec<D>& a0, const Vec<D>& a1, const Vec<D>& e0, const Vec<D>& e
 }
 
 // The fluid's state of two neighbours j0, j1, side by side.
-template <int D>
-Pack2 pair_of(const std::vector<double>& field, std::uint32_t j0, std::uint32_t j1) {
+inline Pack2 pair_of(const std::vector<double>& field, std::uint32_t j0, std::uint32_t j1) {
   return Pack2::of(field[j0], field[j1]);
+}
+
+// Fluid pairs p and p + 1 of particle i in two lanes: the Riemann states of i (left) and of
+// the neighbours (right), velocities projected on each pair's e_ij, the neighbours' volumes and
+// dW/dr. Each lane holds the bits the one-pair loops compute.
+template <int D>
+struct TwoPairs {
+  const Vec<D>& e0;
+  const Vec<D>& e1;
+  BasicRiemannState<Pack2> left, right;
+  Pack2 volume, kernel_derivative;
+};
+template <int D>
+TwoPairs<D> two_pairs(const FluidBody<D>& f, const sph::NeighbourList<D>& list, std::size_t i,
+                      std::uint32_t p) {
+  const std::uint32_t j0 = list.index[p], j1 = list.index[p + 1];
+  const Vec<D>& e0 = list.direction[p];
+  const Vec<D>& e1 = list.direction[p + 1];
+  return {e0,
+          e1,
+          {Pack2::of(f.density[i], f.density[i]), dots<D>(f.velocity[i], f.velocity[i], e0, e1),
+           Pack2::of(f.pressure[i], f.pressure[i])},
+          {pair_of(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
+           pair_of(f.pressure, j0, j1)},
+          pair_of(f.volume, j0, j1),
+          Pack2::load(&list.kernel_derivative[p])};
 }
 
 }  // namespace
@@ -169,20 +194,12 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     // Two pairs at a time (pair_pack.hpp): per pair the same operations as the loop below, and
     // the terms added in the same order, so the same bits in half the instructions.
     auto p = fluid_pairs_.begin(i);
-    const BasicRiemannState<Pack2> state_i{Pack2::of(rho_i, rho_i), Pack2(), Pack2::of(p_i, p_i)};
     for (; p + 1 < fluid_pairs_.end(i); p += 2) {
-      const std::uint32_t j0 = fluid_pairs_.index[p], j1 = fluid_pairs_.index[p + 1];
-      const Vec<D>& e0 = fluid_pairs_.direction[p];
-      const Vec<D>& e1 = fluid_pairs_.direction[p + 1];
-      BasicRiemannState<Pack2> left = state_i;
-      left.velocity = dots<D>(v_i, v_i, e0, e1);
-      const Pack2 p_star = riemann_.interface_pressure<Pack2>(
-          left, {pair_of<D>(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
-                 pair_of<D>(f.pressure, j0, j1)});
-      const Pack2 factor =
-          pair_of<D>(f.volume, j0, j1) * p_star * Pack2::load(&fluid_pairs_.kernel_derivative[p]);
-      sum += factor.first() * e0;
-      sum += factor.second() * e1;
+      const TwoPairs<D> two = two_pairs(f, fluid_pairs_, i, p);
+      const Pack2 p_star = riemann_.interface_pressure(two.left, two.right);
+      const Pack2 factor = two.volume * p_star * two.kernel_derivative;
+      sum += factor.first() * two.e0;
+      sum += factor.second() * two.e1;
     }
     for (; p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
@@ -251,18 +268,10 @@ void FluidSystem<D>::density_relaxation(double dt) {
     // Eq. 3, continuity: d rho_i/dt = 2 rho_i sum_j (m_j/rho_j) (U* - v_i . e_ij) dW/dr.
     // Two pairs at a time, as in pressure_relaxation.
     auto p = fluid_pairs_.begin(i);
-    const BasicRiemannState<Pack2> state_i{Pack2::of(rho_i, rho_i), Pack2(), Pack2::of(p_i, p_i)};
     for (; p + 1 < fluid_pairs_.end(i); p += 2) {
-      const std::uint32_t j0 = fluid_pairs_.index[p], j1 = fluid_pairs_.index[p + 1];
-      const Vec<D>& e0 = fluid_pairs_.direction[p];
-      const Vec<D>& e1 = fluid_pairs_.direction[p + 1];
-      BasicRiemannState<Pack2> left = state_i;
-      left.velocity = dots<D>(v_i, v_i, e0, e1);
-      const Pack2 u_star = riemann_.interface_velocity<Pack2>(
-          left, {pair_of<D>(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
-                 pair_of<D>(f.pressure, j0, j1)});
-      const Pack2 term = pair_of<D>(f.volume, j0, j1) * (u_star - left.velocity) *
-                         Pack2::load(&fluid_pairs_.kernel_derivative[p]);
+      const TwoPairs<D> two = two_pairs(f, fluid_pairs_, i, p);
+      const Pack2 u_star = riemann_.interface_velocity(two.left, two.right);
+      const Pack2 term = two.volume * (u_star - two.left.velocity) * two.kernel_derivative;
       rate += term.first();
       rate += term.second();
     }
