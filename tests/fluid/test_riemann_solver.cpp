@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "fluid_solver/boundary_interaction.hpp"
 #include "fluid_solver/riemann_solver.hpp"
 
@@ -92,3 +94,29 @@ TEST(BoundaryInteraction, InterfacePressureWeightsByDensity) {
 }
 
 }  // namespace
+
+// The pair loops evaluate two pairs at once in SSE2 lanes (fluid_solver/pair_pack.hpp) and rely
+// on each lane giving the bits of the one-pair formula: checked on random states that cover
+// compression, expansion and the limiter's saturation (|jump| up to 2 c / 3 and beyond).
+TEST(RiemannSolver, TwoLanesGiveTheBitsOfOnePairEach) {
+  const fluid::LowDissipationRiemannSolver riemann(20.0);
+  std::mt19937 gen(12);
+  std::uniform_real_distribution<double> rho(990.0, 1010.0), u(-20.0, 20.0), p(-2e3, 2e4);
+  for (int n = 0; n < 1000; ++n) {
+    const fluid::RiemannState l0{rho(gen), u(gen), p(gen)}, r0{rho(gen), u(gen), p(gen)};
+    const fluid::RiemannState l1{rho(gen), u(gen), p(gen)}, r1{rho(gen), u(gen), p(gen)};
+    using fluid::Pack2;
+    const fluid::BasicRiemannState<Pack2> left{Pack2::of(l0.density, l1.density),
+                                               Pack2::of(l0.velocity, l1.velocity),
+                                               Pack2::of(l0.pressure, l1.pressure)};
+    const fluid::BasicRiemannState<Pack2> right{Pack2::of(r0.density, r1.density),
+                                                Pack2::of(r0.velocity, r1.velocity),
+                                                Pack2::of(r0.pressure, r1.pressure)};
+    const Pack2 p_star = riemann.interface_pressure(left, right);
+    const Pack2 u_star = riemann.interface_velocity(left, right);
+    ASSERT_EQ(p_star.first(), riemann.interface_pressure(l0, r0));
+    ASSERT_EQ(p_star.second(), riemann.interface_pressure(l1, r1));
+    ASSERT_EQ(u_star.first(), riemann.interface_velocity(l0, r0));
+    ASSERT_EQ(u_star.second(), riemann.interface_velocity(l1, r1));
+  }
+}
