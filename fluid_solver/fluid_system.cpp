@@ -48,9 +48,12 @@ struct TwoPairs {
   BasicRiemannState<Pack2> left, right;
   Pack2 volume, kernel_derivative;
 };
+// Forced inline: as a call it returned the lanes through memory (1.37 times the run's
+// instructions, cachegrind).
 template <int D>
-TwoPairs<D> two_pairs(const FluidBody<D>& f, const sph::NeighbourList<D>& list, std::size_t i,
-                      std::uint32_t p) {
+[[gnu::always_inline]] inline TwoPairs<D> two_pairs(const FluidBody<D>& f,
+                                                    const sph::NeighbourList<D>& list,
+                                                    std::size_t i, std::uint32_t p) {
   const std::uint32_t j0 = list.index[p], j1 = list.index[p + 1];
   const Vec<D>& e0 = list.direction[p];
   const Vec<D>& e1 = list.direction[p + 1];
