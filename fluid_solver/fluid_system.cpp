@@ -24,6 +24,49 @@ void parallel_particles(std::size_t n, Body&& body) {
   });
 }
 
+// Two pairs' a . e side by side, [a0 . e0, a1 . e1], with Eigen's order of the dot product's
+// sum (component 0 first), so each lane is the bits of Vec::dot.
+template <int D>
+Pack2 dots(const Vec<D>& a0, const Vec<D>& a1, const Vec<D>& e0, const Vec<D>& e1) {
+  Pack2 s = Pack2::of(a0[0], a1[0]) * Pack2::of(e0[0], e1[0]);
+  for (int k = 1; k < D; ++k) s = s + Pack2::of(a0[k], a1[k]) * Pack2::of(e0[k], e1[k]);
+  return s;
+}
+
+// The fluid's state of two neighbours j0, j1, side by side.
+inline Pack2 pair_of(const std::vector<double>& field, std::uint32_t j0, std::uint32_t j1) {
+  return Pack2::of(field[j0], field[j1]);
+}
+
+// Fluid pairs p and p + 1 of particle i in two lanes: the Riemann states of i (left) and of
+// the neighbours (right), velocities projected on each pair's e_ij, the neighbours' volumes and
+// dW/dr. Each lane holds the bits the one-pair loops compute.
+template <int D>
+struct TwoPairs {
+  const Vec<D>& e0;
+  const Vec<D>& e1;
+  BasicRiemannState<Pack2> left, right;
+  Pack2 volume, kernel_derivative;
+};
+// Forced inline: as a call it returned the lanes through memory (1.37 times the run's
+// instructions, cachegrind).
+template <int D>
+[[gnu::always_inline]] inline TwoPairs<D> two_pairs(const FluidBody<D>& f,
+                                                    const sph::NeighbourList<D>& list,
+                                                    std::size_t i, std::uint32_t p) {
+  const std::uint32_t j0 = list.index[p], j1 = list.index[p + 1];
+  const Vec<D>& e0 = list.direction[p];
+  const Vec<D>& e1 = list.direction[p + 1];
+  return {e0,
+          e1,
+          {Pack2::of(f.density[i], f.density[i]), dots<D>(f.velocity[i], f.velocity[i], e0, e1),
+           Pack2::of(f.pressure[i], f.pressure[i])},
+          {pair_of(f.density, j0, j1), dots<D>(f.velocity[j0], f.velocity[j1], e0, e1),
+           pair_of(f.pressure, j0, j1)},
+          pair_of(f.volume, j0, j1),
+          Pack2::load(&list.kernel_derivative[p])};
+}
+
 }  // namespace
 
 template <int D>
@@ -106,12 +149,12 @@ void FluidSystem<D>::density_summation() {
     // V0_j = m_j / rho_0: the reference volumes, so that an undisturbed lattice gives rho_0.
     double sigma = f.mass[i] / rho0 * self;
     for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p)
-      sigma += f.mass[fluid_pairs_.index[p]] / rho0 * fluid_pairs_.kernel_value[p];
+      sigma += f.mass[fluid_pairs_.index[p]] / rho0 * kernel_.value(fluid_pairs_.distance[p]);
     for (std::size_t b = 0; b < boundaries_.size(); ++b) {
       const auto& list = boundary_pairs_[b];
       const auto& volume = boundaries_[b]->volume;
       for (auto p = list.begin(i); p < list.end(i); ++p)
-        sigma += volume[list.index[p]] * list.kernel_value[p];
+        sigma += volume[list.index[p]] * kernel_.value(list.distance[p]);
     }
     if (density_reinitialisation) {
       double rho = rho0 * sigma * inv_sigma0;
@@ -151,7 +194,17 @@ void FluidSystem<D>::pressure_relaxation(double dt) {
     // Eq. 3, momentum: dv_i/dt = -2 sum_j m_j P* / (rho_i rho_j) grad_i W_ij, and
     // grad_i W_ij = -dW/dr e_ij with e_ij from i to j; m_j / rho_j = V_j and the common 2/rho_i
     // is applied once after the sum.
-    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+    // Two pairs at a time (pair_pack.hpp): per pair the same operations as the loop below, and
+    // the terms added in the same order, so the same bits in half the instructions.
+    auto p = fluid_pairs_.begin(i);
+    for (; p + 1 < fluid_pairs_.end(i); p += 2) {
+      const TwoPairs<D> two = two_pairs(f, fluid_pairs_, i, p);
+      const Pack2 p_star = riemann_.interface_pressure(two.left, two.right);
+      const Pack2 factor = two.volume * p_star * two.kernel_derivative;
+      sum += factor.first() * two.e0;
+      sum += factor.second() * two.e1;
+    }
+    for (; p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double p_star = riemann_.interface_pressure(
@@ -216,7 +269,16 @@ void FluidSystem<D>::density_relaxation(double dt) {
     const Vec<D> v_i = f.velocity[i];
     double rate = 0.0;
     // Eq. 3, continuity: d rho_i/dt = 2 rho_i sum_j (m_j/rho_j) (U* - v_i . e_ij) dW/dr.
-    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+    // Two pairs at a time, as in pressure_relaxation.
+    auto p = fluid_pairs_.begin(i);
+    for (; p + 1 < fluid_pairs_.end(i); p += 2) {
+      const TwoPairs<D> two = two_pairs(f, fluid_pairs_, i, p);
+      const Pack2 u_star = riemann_.interface_velocity(two.left, two.right);
+      const Pack2 term = two.volume * (u_star - two.left.velocity) * two.kernel_derivative;
+      rate += term.first();
+      rate += term.second();
+    }
+    for (; p < fluid_pairs_.end(i); ++p) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double u_i = v_i.dot(e);
@@ -339,9 +401,10 @@ void FluidSystem<D>::compute_boundary_loads(BoundaryBody<D>& wall, bool viscous_
   for (std::size_t i = 0; i < f.size(); ++i) {
     for (auto p = list.begin(i); p < list.end(i); ++p) {
       const std::uint32_t a = list.index[p];
+      const double w = kernel_.value(list.distance[p]);
       wall.force[a] += pair_force_[p];
-      wall.pressure[a] += pair_pressure_[p] * list.kernel_value[p];
-      weight[a] += list.kernel_value[p];
+      wall.pressure[a] += pair_pressure_[p] * w;
+      weight[a] += w;
     }
   }
   for (std::size_t a = 0; a < wall.size(); ++a)

@@ -10,8 +10,7 @@ namespace sph {
 template <int D>
 std::size_t NeighbourList<D>::bytes() const {
   return offsets.capacity() * sizeof(std::uint32_t) + index.capacity() * sizeof(std::uint32_t) +
-         (distance.capacity() + kernel_value.capacity() + kernel_derivative.capacity()) *
-             sizeof(double) +
+         (distance.capacity() + kernel_derivative.capacity()) * sizeof(double) +
          direction.capacity() * sizeof(Vec<D>);
 }
 
@@ -79,7 +78,6 @@ void search(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,
   const std::size_t pairs = block_start[blocks];
   list.index.resize(pairs);
   list.distance.resize(pairs);
-  list.kernel_value.resize(kernel ? pairs : 0);
   list.kernel_derivative.resize(kernel ? pairs : 0);
   list.direction.resize(pairs);
 
@@ -100,10 +98,9 @@ void search(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,
         list.index[p] = j;
         list.distance[p] = r;
         list.direction[p] = d * (1.0 / r);
-        if (kernel) {
-          list.kernel_value[p] = kernel->value(r);
-          list.kernel_derivative[p] = kernel->derivative(r);
-        }
+        // W is not stored: the sums that need it (once per advection step) take it from the
+        // distance, the same operations on the same bits, for 8 B a pair less.
+        if (kernel) list.kernel_derivative[p] = kernel->derivative(r);
       }
     }
   });

@@ -16,8 +16,7 @@ template <int D>
 struct NeighbourList {
   std::vector<std::uint32_t> offsets;  // size targets + 1; pairs of i are offsets[i]..offsets[i+1]
   std::vector<std::uint32_t> index;    // source particle j
-  std::vector<double> distance;        // |x_j - x_i|
-  std::vector<double> kernel_value;    // W(r_ij)
+  std::vector<double> distance;        // |x_j - x_i|; W(r_ij) is Kernel::value(distance[p])
   std::vector<double> kernel_derivative;  // dW/dr (r_ij), <= 0
   std::vector<Vec<D>> direction;          // e_ij = (x_j - x_i) / r_ij, unit vector from i to j
 
@@ -50,8 +49,8 @@ void build_neighbour_list(NeighbourList<D>& list, const std::vector<Vec<D>>& tar
                           const Kernel<D>& kernel, const PeriodicBox<D>& box, bool same_set);
 
 // The same search for any radius (the grid must have been built for at least that radius),
-// without the kernel data: offsets, index, distance and direction only, kernel_value and
-// kernel_derivative left empty. For pairings that are not kernel sums: the solid's reference
+// without the kernel data: offsets, index, distance and direction only, kernel_derivative
+// left empty. For pairings that are not kernel sums: the solid's reference
 // pairs and its contact candidates.
 template <int D>
 void find_neighbours(NeighbourList<D>& list, const std::vector<Vec<D>>& targets,

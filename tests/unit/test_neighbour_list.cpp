@@ -113,7 +113,6 @@ TEST(NeighbourList, FindNeighboursMatchesBruteForceForAnyRadius) {
     grid.build(sources, grid_radius, box);
     sph::NeighbourList<2> list;
     sph::find_neighbours(list, targets, sources, grid, radius, box, false);
-    EXPECT_TRUE(list.kernel_value.empty());
     EXPECT_TRUE(list.kernel_derivative.empty());
     std::size_t brute_pairs = 0;
     for (std::size_t i = 0; i < targets.size(); ++i) {
