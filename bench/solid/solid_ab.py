@@ -5,7 +5,8 @@ Each repeat runs A and B at 1 thread, then A and B at 2 threads (the order of A 
 on every other repeat), so that a change of the machine's load hits both binaries alike. Prints
 per binary and thread count the median wall and CPU time (user + sys of the child) and the
 solid particle-steps per CPU second, and the B/A ratios: of the medians, and the median of the
-ratios of the pairs run back to back (the figure to quote on a shared machine). Asserts nothing;
+ratios of the pairs run back to back, and of the smallest CPU times (other users only ever add
+to a run's time, so with many short runs the minimum is the steadiest figure). Asserts nothing;
 the run itself is bench/fluid/ab_bench.py's.
 
   bench/solid/solid_ab.py --a /work/main/build/release/bin/solid_solver \\
@@ -57,8 +58,11 @@ def main():
                   f"particle-steps per CPU s, steps {r[0]['acoustic']}")
         paired = statistics.median(b["cpu"] / a["cpu"]
                                    for a, b in zip(runs[("A", t)], runs[("B", t)]))
+        fastest = {name: min(x["cpu"] for x in runs[(name, t)]) for name in "AB"}
         print(f"  {t} thread(s) B/A: wall {med['B'][0] / med['A'][0]:.3f}, CPU "
-              f"{med['B'][1] / med['A'][1]:.3f}, CPU of back-to-back pairs {paired:.3f}")
+              f"{med['B'][1] / med['A'][1]:.3f}, CPU of back-to-back pairs {paired:.3f}, "
+              f"smallest CPU {fastest['B'] / fastest['A']:.3f} ({fastest['A']:.2f} / "
+              f"{fastest['B']:.2f} s)")
 
 
 if __name__ == "__main__":
