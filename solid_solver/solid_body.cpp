@@ -232,17 +232,15 @@ template <class Weight>
 Vec<D> SolidBody<D>::hourglass_force_on(std::size_t i, const Weight& weight) const {
   const auto& x = stencil_position();
   const auto& F = *deformation_gradient_;
-  return hourglass_row_force<D>(neighbours_.offsets[i], neighbours_.offsets[i + 1],
-                                [&](std::size_t k, Vec<D>& separation, double& numerator) {
-                                  const double w = weight(k);
-                                  if (w == 0.0) return false;
-                                  const std::size_t j = neighbours_.neighbour[k];
-                                  separation = x[j] - x[i];
-                                  numerator =
-                                      hourglass_numerator<D>(F[i], F[j], neighbours_.separation[k],
-                                                             separation, w * hourglass_scale_[k]);
-                                  return true;
-                                });
+  Vec<D> force = Vec<D>::Zero();
+  for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
+    const double w = weight(k);
+    if (w == 0.0) continue;
+    const std::size_t j = neighbours_.neighbour[k];
+    force += hourglass_force<D>(F[i], F[j], neighbours_.separation[k], x[j] - x[i],
+                                w * hourglass_scale_[k]);
+  }
+  return force;
 }
 
 template <int D>

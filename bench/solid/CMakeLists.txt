@@ -11,8 +11,3 @@ target_link_libraries(bending_bench PRIVATE solid_core CLI11::CLI11 nlohmann_jso
 target_compile_definitions(bending_bench PRIVATE FSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(bending_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/solid
                                                  ${PROJECT_SOURCE_DIR}/tests)
-
-# The hourglass pass alone: one pair at a time against blocked divisions (smallest of many).
-add_executable(hourglass_pass_bench hourglass_pass_bench.cpp)
-target_link_libraries(hourglass_pass_bench PRIVATE solid_core CLI11::CLI11)
-target_compile_definitions(hourglass_pass_bench PRIVATE FSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
