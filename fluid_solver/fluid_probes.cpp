@@ -4,6 +4,7 @@
 
 #include "fluid_solver/fluid_probe.hpp"
 #include "fluid_solver/force_probe.hpp"
+#include "fluid_solver/shepard_interpolation.hpp"
 #include "sph/shape_parser.hpp"
 
 namespace fluid {
@@ -152,15 +153,7 @@ class PointPressureProbe : public FluidProbe<D> {
   std::vector<std::string> columns() const override { return {"p"}; }
   std::vector<double> sample(FluidSystem<D>& system) override {
     const FluidBody<D>& f = system.fluid();
-    double weighted = 0.0;
-    double weight = 0.0;
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const double w =
-          system.kernel().value(system.periodic_box().displacement(point_, f.position[i]).norm());
-      weighted += w * f.volume[i] * f.pressure[i];
-      weight += w * f.volume[i];
-    }
-    return {weight > 0.0 ? weighted / weight : 0.0};
+    return {shepard_mean(system, point_, [&](std::size_t i) { return f.pressure[i]; })};
   }
 
  private:

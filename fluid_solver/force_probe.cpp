@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fluid_solver/shepard_interpolation.hpp"
 #include "sph/shape_parser.hpp"
 
 namespace fluid {
@@ -120,10 +121,17 @@ class RecirculationLengthProbe : public FluidProbe<D> {
     const Vec<D> axis = (to_ - from_).normalized();
     const double span = (to_ - from_).norm();
     const double step = span / (samples_ - 1);
+    // The particles near the line, found once for all its samples.
+    near_line(system);
+    const FluidBody<D>& f = system.fluid();
+    const auto velocity_at = [&](const Vec<D>& x) {
+      return shepard_mean(
+          system, x, [&](std::size_t i) { return f.velocity[i]; }, &near_);
+    };
     double after = 0.0;  // the velocity at the sample after the current one
     for (int k = samples_ - 1; k >= 0; --k) {
       const double s = step * k;
-      const double u = shepard_velocity(system, Vec<D>(from_ + s * axis)).dot(axis);
+      const double u = velocity_at(Vec<D>(from_ + s * axis)).dot(axis);
       if (u <= 0.0) return {k == samples_ - 1 ? span : s + step * (-u) / (after - u)};
       after = u;
     }
@@ -131,21 +139,23 @@ class RecirculationLengthProbe : public FluidProbe<D> {
   }
 
  private:
-  static Vec<D> shepard_velocity(const FluidSystem<D>& system, const Vec<D>& point) {
+  // The fluid particles within one kernel support of the line's bounding box (minimum image),
+  // in index order: every particle a sample's Shepard sum can weigh.
+  void near_line(const FluidSystem<D>& system) {
     const FluidBody<D>& f = system.fluid();
-    Vec<D> weighted = Vec<D>::Zero();
-    double weight = 0.0;
+    const Vec<D> centre = 0.5 * (from_ + to_);
+    const Vec<D> reach =
+        (0.5 * (to_ - from_)).cwiseAbs() + Vec<D>::Constant(system.kernel().support());
+    near_.clear();
     for (std::size_t i = 0; i < f.size(); ++i) {
-      const double w =
-          system.kernel().value(system.periodic_box().displacement(point, f.position[i]).norm());
-      weighted += (w * f.volume[i]) * f.velocity[i];
-      weight += w * f.volume[i];
+      const Vec<D> d = system.periodic_box().displacement(centre, f.position[i]).cwiseAbs();
+      if ((d.array() <= reach.array()).all()) near_.push_back(static_cast<std::uint32_t>(i));
     }
-    return weight > 0.0 ? Vec<D>(weighted / weight) : Vec<D>::Zero();
   }
 
   Vec<D> from_, to_;
   int samples_;
+  std::vector<std::uint32_t> near_;  // scratch of near_line
 };
 
 }  // namespace
