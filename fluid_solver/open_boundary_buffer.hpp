@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -95,7 +96,9 @@ std::uint64_t next_free_id(const FluidBody<D>& f) {
   return ids.empty() ? 0 : *std::max_element(ids.begin(), ids.end()) + 1;
 }
 
-inline std::vector<double> formula_arguments(const double* x, int dims, double t) {
+// The values of a boundary formula's variables x, y, z, t (an array: evaluated per buffer
+// particle and step, so no allocation).
+inline std::array<double, 4> formula_arguments(const double* x, int dims, double t) {
   return {x[0], x[1], dims == 3 ? x[2] : 0.0, t};
 }
 

@@ -3,6 +3,7 @@
 // upstream; optionally non-reflecting (acoustic_characteristics.hpp).
 #include "fluid_solver/open_boundary_inlet.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "fluid_solver/acoustic_characteristics.hpp"
@@ -140,7 +141,7 @@ class Inlet : public FluidEffect<D>, public OpenBoundaryState {
  private:
   void remember_between_steps() { between_steps_ = {emitted_, pressure_, offset_, entering_}; }
   Vec<D> velocity_at(const Vec<D>& x, double t) const {
-    const std::vector<double> args = formula_arguments(x.data(), D, t);
+    const std::array<double, 4> args = formula_arguments(x.data(), D, t);
     Vec<D> v;
     for (int k = 0; k < D; ++k) v[k] = velocity_[k].evaluate(args);
     return v;
