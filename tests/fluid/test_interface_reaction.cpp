@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "fluid_solver/fluid_system.hpp"
+#include "support/floor_lattice.hpp"
 
 namespace {
 
@@ -43,18 +44,13 @@ Column make_column(double background_pressure = 0.0) {
   auto owned =
       std::make_unique<FluidSystem<2>>(std::move(water), dx, kernel, 1.0, sph::PeriodicBox<2>{});
   FluidSystem<2>& system = *owned;
-  auto plate = std::make_unique<BoundaryBody<2>>("interface");
+  auto plate = fsi_test::floor_lattice("interface", nx, 3, dx);
   plate->moving = true;
-  const int layers = 3;
-  plate->particles.resize(nx * layers);
-  for (int j = 0; j < layers; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const std::size_t a = static_cast<std::size_t>(j * nx + i);
-      plate->position[a] = Vec<2>((i + 0.5) * dx, -(j + 0.5) * dx);
-      plate->velocity[a] = Vec<2>(0.0, 0.02 * std::cos(0.3 * i));
-      plate->acceleration[a] = Vec<2>(0.0, 3.0 * std::sin(0.2 * i));
-      plate->volume[a] = dx * dx;
-    }
+  for (std::size_t a = 0; a < plate->size(); ++a) {
+    const int i = static_cast<int>(a % static_cast<std::size_t>(nx));  // the column
+    plate->velocity[a] = Vec<2>(0.0, 0.02 * std::cos(0.3 * i));
+    plate->acceleration[a] = Vec<2>(0.0, 3.0 * std::sin(0.2 * i));
+  }
   BoundaryBody<2>& interface = system.add_boundary(std::move(plate));
   system.update_configuration();
   system.density_summation();

@@ -11,6 +11,7 @@
 
 #include "fluid_solver/fluid_effects_builtin.hpp"
 #include "fluid_solver/fluid_system.hpp"
+#include "support/floor_lattice.hpp"
 
 namespace {
 
@@ -53,16 +54,7 @@ Result apply_viscous_operator(double h_over_dx, bool floor, const Field& u) {
   box.periodic = {true, false};
   FluidSystem<2> system(std::move(water), kDx, kernel, 1.0, box);
   if (floor) {
-    auto wall = std::make_unique<BoundaryBody<2>>("floor");
-    const int layers = 4;
-    wall->particles.resize(kColumns * layers);
-    for (int j = 0; j < layers; ++j)
-      for (int i = 0; i < kColumns; ++i) {
-        const std::size_t a = static_cast<std::size_t>(j * kColumns + i);
-        wall->position[a] = Vec<2>((i + 0.5) * kDx, -(j + 0.5) * kDx);
-        wall->volume[a] = kDx * kDx;
-      }
-    system.add_boundary(std::move(wall));
+    system.add_boundary(fsi_test::floor_lattice("floor", kColumns, 4, kDx));
   }
   system.update_configuration();
   system.density_summation();
