@@ -122,17 +122,17 @@ struct EnteringInvariant {
     started = s.at("entering_started") != 0.0;
   }
   // The first sample starts it at the value that meets the target; afterwards a change of the
-  // target enters at once (2 dT: it is half of each invariant).
-  void follow_target(double meeting_value, double section_target) {
+  // target enters at once: 2 scale dT, with scale the impedance Z for a velocity target and 1
+  // for a pressure target (the state is half of each invariant).
+  void follow_target(double meeting_value, double section_target, double scale) {
     if (!started) {
       value = meeting_value;
       target = section_target;
       started = true;
     }
-    value += 2.0 * (section_target - target) * impedance_factor;
+    value += 2.0 * (section_target - target) * scale;
     target = section_target;
   }
-  double impedance_factor = 1.0;  // Z for a velocity target, 1 for a pressure target
 };
 
 }  // namespace open_boundary

@@ -26,7 +26,6 @@ class Inlet : public FluidEffect<D>, public OpenBoundaryState {
     dx_ = system.particle_spacing();
     impedance_ = f.eos.reference_density * f.eos.sound_speed;
     entering_.tau = relaxation_time.value_or(0.0);
-    entering_.impedance_factor = impedance_;
     face_points_ = buffer_.face_points(buffer_.downstream(), dx_);
     pressure_ = f.eos.background_pressure;  // the fluid at rest, until the first extrapolation
     between_steps_.pressure = pressure_;
@@ -185,7 +184,7 @@ class Inlet : public FluidEffect<D>, public OpenBoundaryState {
         const double velocity = velocity_sum / static_cast<double>(n);
         const double target = face_target(time_);
         arriving_ = upstream_invariant(pressure_, velocity, impedance_);
-        entering_.follow_target(arriving_ + 2.0 * impedance_ * target, target);
+        entering_.follow_target(arriving_ + 2.0 * impedance_ * target, target, impedance_);
         pressure_ = pressure_of_invariants(entering_.value, arriving_);
         offset_ = velocity_of_invariants(entering_.value, arriving_, impedance_) - target;
       }

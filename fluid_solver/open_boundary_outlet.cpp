@@ -152,7 +152,7 @@ class Outlet : public FluidEffect<D>, public OpenBoundaryState {
       const double arriving = downstream_invariant(
           pressure_sum / n, buffer_.sign * velocity_sum[buffer_.axis] / n, impedance_);
       const double target = face_target(time_);
-      entering_.follow_target(2.0 * target - arriving, target);
+      entering_.follow_target(2.0 * target - arriving, target, 1.0);
       wave_ = pressure_of_invariants(arriving, entering_.value) - target;
       // Towards the invariant that meets the prescribed pressure with the arriving one.
       entering_.value = relax_towards(entering_.value, 2.0 * target - arriving, dt, entering_.tau);
