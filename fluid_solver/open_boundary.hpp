@@ -31,9 +31,10 @@
 // plane front of 1 Pa (tests/fluid/test_open_boundary_reflection.cpp), the outlet's reflection
 // falls from -0.96 to -0.27 and the inlet's from +1.30 to -0.35, independent of tau between
 // 0.5 and 1000 s (so the residue comes from the wave's measurement next to the face, not from
-// the relaxation). With both ends non-reflecting the channel's mean pressure is held only by
-// the relaxations, and the mean inflow drifts for several tau (the cylinder channel with tau =
-// 2 s: 0.30 m/s against the prescribed 0.20 at t = 1.7 s); a non-reflecting outlet behind a
+// the relaxation). A non-reflecting inlet passes slow pressure changes as arriving waves and
+// its inflow departs from the prescribed one for several tau (the cylinder channel with tau =
+// 2 s: the pressure at the inlet fell from 1.9 to 1.1 Pa between t = 0.4 and 1.7 s and the
+// inflow rose to 0.33 m/s against the prescribed 0.20); a non-reflecting outlet behind a
 // prescribed velocity keeps the inflow.
 #pragma once
 
