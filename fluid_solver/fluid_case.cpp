@@ -217,6 +217,8 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
   if (const auto numerics = root.optional_child("numerics")) {
     c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
     c.system->density_reinitialisation = numerics->get_or<bool>("density_reinitialisation", true);
+    c.system->hydrostatic_reconstruction =
+        numerics->get_or<bool>("hydrostatic_reconstruction", true);
     c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);
     c.system->advection_cfl = numerics->get_in_range_or("advection_cfl", 0.001, 1.0, 0.25);
   }

@@ -262,6 +262,17 @@ void FluidSystem<D>::density_relaxation(double dt) {
   FluidBody<D>& f = *fluid_;
   const double half = 0.5 * dt;
   // (The drift x += v dt/2 was done at the end of pressure_relaxation.)
+  // Hydrostatic reconstruction (well-balanced): the Riemann states are taken at the pair's
+  // midpoint with the hydrostatic pressure rho g . r carried from each particle, so the pressure
+  // jump of Eq. 4 loses its hydrostatic part rho_bar g . r_ij (r_ij = d e_ij from i to j) and
+  // U* gains rho_bar g . r_ij / (2 rho_bar c) = d (g . e_ij) / (2 c). The dissipation then acts on
+  // the dynamic pressure only: a column at rest under gravity keeps d rho/dt = 0 where the
+  // kernel's support is cut (free surface, the rows above a wall), which it otherwise does not.
+  // The same idea as the hydrostatic correction of the density diffusion term in delta-SPH
+  // (Fourtakas et al. 2019, Comput. Fluids 190) and the hydrostatic reconstruction of
+  // well-balanced finite-volume schemes (Audusse et al. 2004, SIAM J. Sci. Comput. 25).
+  const bool reconstruct = hydrostatic_reconstruction && gravity.squaredNorm() > 0.0;
+  const double hydrostatic_velocity = 0.5 / riemann_.sound_speed();
 
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
@@ -273,7 +284,11 @@ void FluidSystem<D>::density_relaxation(double dt) {
     auto p = fluid_pairs_.begin(i);
     for (; p + 1 < fluid_pairs_.end(i); p += 2) {
       const TwoPairs<D> two = two_pairs(f, fluid_pairs_, i, p);
-      const Pack2 u_star = riemann_.interface_velocity(two.left, two.right);
+      Pack2 u_star = riemann_.interface_velocity(two.left, two.right);
+      if (reconstruct) {
+        u_star = u_star + hydrostatic_velocity * Pack2::load(&fluid_pairs_.distance[p]) *
+                              dots<D>(gravity, gravity, two.e0, two.e1);
+      }
       const Pack2 term = two.volume * (u_star - two.left.velocity) * two.kernel_derivative;
       rate += term.first();
       rate += term.second();
@@ -282,8 +297,9 @@ void FluidSystem<D>::density_relaxation(double dt) {
       const std::uint32_t j = fluid_pairs_.index[p];
       const Vec<D>& e = fluid_pairs_.direction[p];
       const double u_i = v_i.dot(e);
-      const double u_star = riemann_.interface_velocity(
+      double u_star = riemann_.interface_velocity(
           {rho_i, u_i, p_i}, {f.density[j], f.velocity[j].dot(e), f.pressure[j]});
+      if (reconstruct) u_star += hydrostatic_velocity * fluid_pairs_.distance[p] * gravity.dot(e);
       rate += f.volume[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
     }
     // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the

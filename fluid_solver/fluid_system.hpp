@@ -124,6 +124,9 @@ class FluidSystem {
   // Re-initialise density by summation every advection step (true), or integrate the
   // continuity equation only (false).
   bool density_reinitialisation = true;
+  // Remove the hydrostatic part rho_bar g . r_ij of the pressure jump in the continuity
+  // equation's Riemann dissipation (well-balanced reconstruction).
+  bool hydrostatic_reconstruction = true;
 
  private:
   void sort_fluid_by_cell();
