@@ -218,7 +218,7 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
     c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
     c.system->density_reinitialisation = numerics->get_or<bool>("density_reinitialisation", true);
     c.system->hydrostatic_reconstruction =
-        numerics->get_or<bool>("hydrostatic_reconstruction", true);
+        numerics->get_or<bool>("hydrostatic_reconstruction", false);
     c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);
     c.system->advection_cfl = numerics->get_in_range_or("advection_cfl", 0.001, 1.0, 0.25);
   }

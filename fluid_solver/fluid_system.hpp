@@ -125,8 +125,11 @@ class FluidSystem {
   // continuity equation only (false).
   bool density_reinitialisation = true;
   // Remove the hydrostatic part rho_bar g . r_ij of the pressure jump in the continuity
-  // equation's Riemann dissipation (well-balanced reconstruction).
-  bool hydrostatic_reconstruction = true;
+  // equation's Riemann dissipation (well-balanced reconstruction, fluid_system.cpp). Off by
+  // default: it halves the resting column's floor-pressure error at the default advection step,
+  // but the drift it removes also damped the free surface, whose noise the re-initialisation at
+  // each advection step then pumps (README, "Hydrostatic reconstruction").
+  bool hydrostatic_reconstruction = false;
 
  private:
   void sort_fluid_by_cell();
