@@ -32,7 +32,7 @@ numerics:
   # 0.3 s; floor-pressure oscillation over 0.3-0.5 / 0.5-0.75 / 0.75-1 s): defaults 1.8 / 31.6 /
   # 36.1 %; without re-initialisation 1.6 / 4.7 / 8.7 %; without it and with advection_cfl
   # 0.125 1.7 / 1.4 / 0.8 % (decaying). The cause is not isolated; these two settings hold it.
-  density_reinitialisation: false
+  density_reinitialisation: none
   advection_cfl: 0.125
 coupling:
   # Explicit coupling cannot hold this plate (subcycled, 1 s: it rings at 92 % / 560 % of its

@@ -14,6 +14,14 @@ namespace fluid {
 
 namespace {
 
+DensityReinitialisation density_reinitialisation(const sph::SceneNode& numerics) {
+  const std::string name = numerics.get_choice_or("density_reinitialisation",
+                                                  {"summation", "shepard", "none"}, "summation");
+  if (name == "shepard") return DensityReinitialisation::shepard;
+  if (name == "none") return DensityReinitialisation::none;
+  return DensityReinitialisation::summation;
+}
+
 template <int D>
 std::unique_ptr<FluidBody<D>> read_fluid_body(const sph::SceneNode& node, double dx,
                                               sph::ShapePtr<D>& shape) {
@@ -57,7 +65,7 @@ std::unique_ptr<FluidBody<D>> read_fluid_body(const sph::SceneNode& node, double
   }
   if (node.has("initial_pressure")) {
     // The density that gives this pressure through Eq. 2; kept only where density is not
-    // re-initialised by summation (numerics.density_reinitialisation: false).
+    // re-initialised by summation (numerics.density_reinitialisation: none or shepard).
     const sph::Formula formula = node.get_formula("initial_pressure", {"x", "y", "z"});
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double xyz[3] = {points[i][0], points[i][1], D == 3 ? points[i][D - 1] : 0.0};
@@ -216,7 +224,7 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
 
   if (const auto numerics = root.optional_child("numerics")) {
     c.system->sort_interval = numerics->get_int_in_range_or("sort_interval", 0, 1000000, 100);
-    c.system->density_reinitialisation = numerics->get_or<bool>("density_reinitialisation", true);
+    c.system->density_reinitialisation = density_reinitialisation(*numerics);
     c.system->hydrostatic_reconstruction =
         numerics->get_or<bool>("hydrostatic_reconstruction", false);
     c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);

@@ -21,6 +21,14 @@ struct TimeStepLimit {
   std::string criterion;  // "acoustic", "advective", "viscous", ...
 };
 
+// The density's re-initialisation at each advection step, between the acoustic sub-steps that
+// integrate the continuity equation.
+enum class DensityReinitialisation {
+  none,       // the continuity equation alone
+  summation,  // rho_i = rho_0 sum_j V0_j W_ij / sigma_0, from the positions
+  shepard,    // rho_i = sum_j m_j W_ij / sum_j V_j W_ij: a Shepard filter of the current density
+};
+
 template <int D>
 class FluidSystem {
  public:
@@ -52,6 +60,7 @@ class FluidSystem {
   // free-surface correction rho_i = max(rho_i, rho_0) (particles near the surface lack
   // neighbours, not mass). Refreshes volumes m/rho.
   void density_summation();
+  void shepard_density_filter();
   // Resets the prior acceleration to gravity; effects add to it afterwards.
   void reset_prior_acceleration();
 
@@ -121,9 +130,9 @@ class FluidSystem {
   int sort_interval = 100;
   double acoustic_cfl = 0.6;    // acoustic step: 0.6 h / (c + |v|max)
   double advection_cfl = 0.25;  // advection step: 0.25 h / |v|max
-  // Re-initialise density by summation every advection step (true), or integrate the
-  // continuity equation only (false).
-  bool density_reinitialisation = true;
+  // How the density is re-initialised at each advection step (numerics.density_reinitialisation;
+  // fluid_system.cpp, density_summation, says why the filter exists).
+  DensityReinitialisation density_reinitialisation = DensityReinitialisation::summation;
   // Remove the hydrostatic part rho_bar g . r_ij of the pressure jump in the continuity
   // equation's Riemann dissipation (well-balanced reconstruction, fluid_system.cpp). Off by
   // default: it halves the resting column's floor-pressure error at the default advection step,
@@ -149,9 +158,10 @@ class FluidSystem {
   sph::NeighbourList<D> fluid_pairs_;
   std::vector<sph::NeighbourList<D>> boundary_pairs_;  // fluid targets, boundary sources
   int configurations_ = 0;
-  std::vector<Vec<D>> pair_force_;     // scratch of compute_boundary_loads
-  std::vector<double> pair_pressure_;  // scratch of compute_boundary_loads
-  std::vector<double> pair_weight_;    // scratch of compute_boundary_loads (per boundary particle)
+  std::vector<Vec<D>> pair_force_;        // scratch of compute_boundary_loads
+  std::vector<double> filtered_density_;  // scratch of the Shepard re-initialisation
+  std::vector<double> pair_pressure_;     // scratch of compute_boundary_loads
+  std::vector<double> pair_weight_;  // scratch of compute_boundary_loads (per boundary particle)
   // Per moving boundary: the per-pair force of the momentum update, and its sum per particle.
   std::vector<std::vector<Vec<D>>> reaction_pair_force_;
   std::vector<std::vector<Vec<D>>> reaction_;
