@@ -31,7 +31,12 @@ numerics:
   # defaults. Controlled runs of the same column on a rigid floor (dx = 10 mm, settling to
   # 0.3 s; floor-pressure oscillation over 0.3-0.5 / 0.5-0.75 / 0.75-1 s): defaults 1.8 / 31.6 /
   # 36.1 %; without re-initialisation 1.6 / 4.7 / 8.7 %; without it and with advection_cfl
-  # 0.125 1.7 / 1.4 / 0.8 % (decaying). The cause is not isolated; these two settings hold it.
+  # 0.125 1.7 / 1.4 / 0.8 % (decaying). What feeds it is the re-initialisation by summation,
+  # which reads the particles' disorder as density (pressure jumps of 1-3 kPa RMS at each
+  # advection step against 11.8 kPa on the floor); the Shepard filter with the hydrostatic
+  # reconstruction holds the rigid-floor column at the default step (0.9 / 1.5 / 1.7 %), but on
+  # this plate it left a ringing of 5.5e-6 m (the test's bound is 1.2e-6), so the scene keeps
+  # these two settings.
   density_reinitialisation: none
   advection_cfl: 0.125
 coupling:
