@@ -147,6 +147,7 @@ void InterfaceMapper::to_solid(const fsi::v1::InterfaceLoads& in, fsi::v1::Inter
   assign(out.mutable_ids(), solid_ids_);
   assign(out.mutable_pressure_forces(), solid_pressure);
   assign(out.mutable_viscous_forces(), solid_viscous);
+  out.clear_impedance();                 // optional; the fluid's points' damping has no mapping yet
   map_seconds_ += seconds_since(start);  // the check below is diagnostics, not the mapping's
   ++loads_mapped_;
   const Resultant sent = resultant(fluid_positions_, sum(pressure, viscous), d);

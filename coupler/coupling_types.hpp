@@ -83,6 +83,9 @@ struct Loads {
   std::vector<std::uint64_t> ids;
   std::vector<double> pressure_forces;
   std::vector<double> viscous_forces;  // may be left empty: zeros
+  // Per point the fluid's acoustic response dF/dv, D x D row-major (N s/m); may be left empty:
+  // the solid damps nothing (solid_solver/solid_coupled_run_damping.hpp).
+  std::vector<double> impedance;
 
   std::size_t size() const { return ids.size(); }
 };

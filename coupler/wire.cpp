@@ -125,6 +125,9 @@ std::optional<std::string> check(const fsi::v1::InterfaceLoads& l) {
   const std::size_t nd = n * static_cast<std::size_t>(d);
   if (auto e = check_array("pressure_forces", l.pressure_forces(), nd, n, d)) return e;
   if (auto e = check_array("viscous_forces", l.viscous_forces(), nd, n, d, true)) return e;
+  if (auto e =
+          check_array("impedance", l.impedance(), nd * static_cast<std::size_t>(d), n, d * d, true))
+    return e;
   return std::nullopt;
 }
 
@@ -212,6 +215,7 @@ void to_proto(const Loads& l, fsi::v1::InterfaceLoads& out) {
   assign(out.mutable_ids(), l.ids);
   assign(out.mutable_pressure_forces(), l.pressure_forces);
   assign(out.mutable_viscous_forces(), l.viscous_forces);
+  assign(out.mutable_impedance(), l.impedance);
 }
 
 Kinematics from_proto(const fsi::v1::InterfaceKinematics& k) {
@@ -247,6 +251,7 @@ Loads from_proto(const fsi::v1::InterfaceLoads& l) {
   out.pressure_forces.assign(l.pressure_forces().begin(), l.pressure_forces().end());
   out.viscous_forces.assign(l.viscous_forces().begin(), l.viscous_forces().end());
   if (out.viscous_forces.empty()) out.viscous_forces.assign(out.pressure_forces.size(), 0.0);
+  out.impedance.assign(l.impedance().begin(), l.impedance().end());
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include "coupler/participant.hpp"
 #include "fluid_solver/fluid_checkpoint.hpp"
+#include "fluid_solver/fluid_coupled_run_impedance.hpp"
 #include "fluid_solver/fluid_driver.hpp"
 #include "sph/pvd_series.hpp"
 #include "sph/signal_guard.hpp"
@@ -155,6 +156,8 @@ class CoupledFluid {
             system.compute_boundary_loads(*interface_, /*viscous_only=*/true);
             viscous_reaction_ = interface_->force;
           }
+          // For the explicit schemes' interface damping, from the pairs just built.
+          if (!implicit) impedance_ = interface_impedance(system, *interface_);
         }
 
         // Loads as the time average over the window's acoustic steps of the exact reaction of
@@ -269,6 +272,7 @@ class CoupledFluid {
     loads.pressure_forces.reserve(load.size() * D);
     for (const auto& f : load)
       for (int k = 0; k < D; ++k) loads.pressure_forces.push_back(f[k]);
+    loads.impedance = impedance_;
     participant_.send_loads(loads);
   }
 
@@ -285,6 +289,7 @@ class CoupledFluid {
   coupler::Participant participant_;
   BoundaryBody<D>* interface_ = nullptr;
   std::vector<Vec<D>> viscous_reaction_;
+  std::vector<double> impedance_;  // interface_impedance of the current configuration
   bool initial_output_written_ = false;
   std::uint64_t redone_windows_evaluations_ = 0;
   double work_on_fluid_ = 0.0;  // by the interface on the fluid, J (2D: per m)

@@ -7,6 +7,7 @@
 #include "coupler/interface_acceleration.hpp"
 #include "coupler/interface_energy.hpp"
 #include "coupler/participant.hpp"
+#include "solid_solver/solid_coupled_run_damping.hpp"
 #include "solid_solver/solid_interface.hpp"
 #include "solid_solver/solid_run_base.hpp"
 #include "sph/solver_run.hpp"
@@ -70,6 +71,8 @@ class CoupledSolidRun : public SolidRun<D> {
     interface_.emplace(system_);
     previous_mean_velocity_ = interface_->velocities();
     last_mean_velocity_ = interface_->velocities();
+    older_mean_velocity_ = interface_->velocities();
+    damping_.emplace(system_, *interface_);
     mean_acceleration_.assign(interface_->size(), Vec<D>::Zero());
     double next_probe = scene_.probe_interval;
     std::size_t windows = 0;
@@ -83,19 +86,23 @@ class CoupledSolidRun : public SolidRun<D> {
       mean_acceleration_ = resume_->template array<Vec<D>>("coupling/mean_acceleration");
       previous_mean_velocity_ = resume_->template array<Vec<D>>("coupling/previous_mean_velocity");
       last_mean_velocity_ = resume_->template array<Vec<D>>("coupling/last_mean_velocity");
+      older_mean_velocity_ = resume_->template array<Vec<D>>("coupling/older_mean_velocity");
+      window_centres_ = resume_->template value<double>("coupling/window_centres");
       ledger_ = resume_->template value<coupler::EnergyLedger>("coupling/energy_ledger");
       if (mean_acceleration_.size() != interface_->size() ||
           previous_mean_velocity_.size() != interface_->size() ||
-          last_mean_velocity_.size() != interface_->size())
+          last_mean_velocity_.size() != interface_->size() ||
+          older_mean_velocity_.size() != interface_->size())
         resume_->fail("the interface has another number of points");
     } else {
       system_.initialise();
       sample_probes();
       write_output();
     }
-    sph::ProbeCsv energy_csv = open_probe_file(
-        "coupling_energy", {"window", "dt", "work_on_solid", "work_on_fluid", "created",
-                            "cumulative_created", "impulse_x", "impulse_y", "impulse_z"});
+    sph::ProbeCsv energy_csv =
+        open_probe_file("coupling_energy", {"window", "dt", "work_on_solid", "work_on_fluid",
+                                            "created", "cumulative_created", "impulse_x",
+                                            "impulse_y", "impulse_z", "interface_damping_work"});
     if (params.scheme == "implicit")
       iterations_csv_.emplace(open_probe_file(
           "implicit_iterations", {"iterations", "residual_displacement", "residual_loads"}));
@@ -117,7 +124,10 @@ class CoupledSolidRun : public SolidRun<D> {
       if (implicit) {
         iterate_window(proposal, grant, start_positions, sent, loads, accepted, accepted_loads);
       } else {
+        damping_->begin_window(*interface_, loads, grant.substep_dt(), last_mean_velocity_,
+                               older_mean_velocity_, previous_window_dt, window_centres_);
         advance_window(proposal, grant);
+        damping_work_ = damping_->end_window(*interface_);
       }
       // The mean acceleration over the window (velocity change / window): the next window's
       // predictor. The instantaneous acceleration carries the solid's stress waves, whose
@@ -125,8 +135,10 @@ class CoupledSolidRun : public SolidRun<D> {
       const std::vector<Vec<D>> end_velocities = interface_->velocities();
       for (std::size_t n = 0; n < interface_->size(); ++n)
         mean_acceleration_[n] = (end_velocities[n] - start_velocities[n]) / grant.dt;
-      previous_window_dt = grant.dt;
       account_energy(accepted_loads, accepted, start_positions, grant, windows - 1, energy_csv);
+      window_centres_ = 0.5 * (previous_window_dt + grant.dt);
+      previous_window_dt = grant.dt;
+      older_mean_velocity_ = last_mean_velocity_;
       for (std::size_t n = 0; n < interface_->size(); ++n)
         for (int d = 0; d < D; ++d)
           last_mean_velocity_[n][d] =
@@ -159,6 +171,8 @@ class CoupledSolidRun : public SolidRun<D> {
           w.put_array("coupling/mean_acceleration", mean_acceleration_);
           w.put_array("coupling/previous_mean_velocity", previous_mean_velocity_);
           w.put_array("coupling/last_mean_velocity", last_mean_velocity_);
+          w.put_array("coupling/older_mean_velocity", older_mean_velocity_);
+          w.put_value("coupling/window_centres", window_centres_);
           w.put_value("coupling/energy_ledger", ledger_);
           w.put_value("probes/coupling_energy", energy_csv.bytes());
           if (iterations_csv_) w.put_value("probes/implicit_iterations", iterations_csv_->bytes());
@@ -183,7 +197,9 @@ class CoupledSolidRun : public SolidRun<D> {
  private:
   void advance_window(const SystemStepProposal& proposal, const coupler::Grant& grant) {
     for (int k = 0; k < grant.substeps; ++k) {
+      damping_->before_substep(*interface_, k);
       system_.step(grant.substep_dt());
+      damping_->after_substep(*interface_);
       ++limiter_counts_[grant.limited_by == "solid" ? proposal.limit.criterion : "window"];
       ++limiting_bodies_[proposal.body];
     }
@@ -339,13 +355,18 @@ class CoupledSolidRun : public SolidRun<D> {
     std::vector<double> displacement = interface_->positions();
     for (std::size_t i = 0; i < displacement.size(); ++i) displacement[i] -= start_positions[i];
     // The loads come in the order of the ids sent (the fluid echoes them).
-    const coupler::WindowEnergy e =
+    coupler::WindowEnergy e =
         coupler::window_energy(D, force, displacement, sent.velocities, grant.dt);
+    // The interface damping's work is work of the interface loads on the solid that no fluid
+    // work balances: part of what the coupling creates (or, mostly, removes).
+    e.work_on_solid += damping_work_;
+    damping_total_ += damping_work_;
     ledger_.add(e);
     csv.write(system_.time(),
               {static_cast<double>(window), grant.dt, e.work_on_solid, e.work_on_fluid, e.created(),
                ledger_.total.created(), e.impulse_on_solid[0], e.impulse_on_solid[1],
-               e.impulse_on_solid[2]});
+               e.impulse_on_solid[2], damping_work_});
+    damping_work_ = 0.0;
     // The previous-mean scheme needs this window's mean velocity next time.
     if (kinematics_options_.velocity == "previous_mean")
       for (std::size_t n = 0; n < interface_->size(); ++n)
@@ -360,6 +381,7 @@ class CoupledSolidRun : public SolidRun<D> {
             {"created", t.created()},
             {"created_in_windows_that_created", ledger_.created_positive},
             {"max_window_created", ledger_.max_window_created},
+            {"interface_damping_work", damping_total_},
             {"impulse_on_solid",
              std::vector<double>(t.impulse_on_solid.begin(), t.impulse_on_solid.begin() + D)},
             {"windows", ledger_.windows}};
@@ -376,7 +398,11 @@ class CoupledSolidRun : public SolidRun<D> {
   std::vector<int> iterations_;
   std::vector<double> final_residuals_u_, final_residuals_f_;
   std::size_t unconverged_windows_ = 0;
-  std::vector<Vec<D>> last_mean_velocity_;  // over the last accepted window
+  std::vector<Vec<D>> last_mean_velocity_;   // over the last accepted window
+  std::vector<Vec<D>> older_mean_velocity_;  // over the one before it
+  double window_centres_ = 0.0;              // between those two windows' centres, s
+  std::optional<InterfaceDamping<D>> damping_;
+  double damping_work_ = 0.0, damping_total_ = 0.0;  // this window's, and the run's
   coupler::EnergyLedger ledger_;
 };
 
