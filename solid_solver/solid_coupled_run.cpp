@@ -135,7 +135,8 @@ class CoupledSolidRun : public SolidRun<D> {
       const std::vector<Vec<D>> end_velocities = interface_->velocities();
       for (std::size_t n = 0; n < interface_->size(); ++n)
         mean_acceleration_[n] = (end_velocities[n] - start_velocities[n]) / grant.dt;
-      account_energy(accepted_loads, accepted, start_positions, grant, windows - 1, energy_csv);
+      account_energy(accepted_loads, accepted, start_positions, grant, windows - 1, energy_csv,
+                     previous_window_dt);
       window_centres_ = 0.5 * (previous_window_dt + grant.dt);
       previous_window_dt = grant.dt;
       older_mean_velocity_ = last_mean_velocity_;
@@ -350,7 +351,7 @@ class CoupledSolidRun : public SolidRun<D> {
   // The window's energy and momentum account (coupler/interface_energy.hpp), one CSV row.
   void account_energy(const coupler::Loads& loads, const coupler::Kinematics& sent,
                       const std::vector<double>& start_positions, const coupler::Grant& grant,
-                      std::size_t window, sph::ProbeCsv& csv) {
+                      std::size_t window, sph::ProbeCsv& csv, double previous_window_dt) {
     const std::vector<double> force = SolidInterface<D>::total_force(loads);
     std::vector<double> displacement = interface_->positions();
     for (std::size_t i = 0; i < displacement.size(); ++i) displacement[i] -= start_positions[i];
@@ -367,11 +368,32 @@ class CoupledSolidRun : public SolidRun<D> {
                ledger_.total.created(), e.impulse_on_solid[0], e.impulse_on_solid[1],
                e.impulse_on_solid[2], damping_work_});
     damping_work_ = 0.0;
-    // The previous-mean scheme needs this window's mean velocity next time.
+    // The previous-mean scheme needs this window's mean velocity next time, and the displacement
+    // the fluid was shown too much or too little: its velocity was meant for a window as long as
+    // the last one (the grant comes after the kinematics), held over this one. Paid back over the
+    // next window, so that the fluid's interface moves by the solid's displacement of the
+    // previous window whatever the windows' lengths (previous_mean_velocity).
     if (kinematics_options_.velocity == "previous_mean")
-      for (std::size_t n = 0; n < interface_->size(); ++n)
-        for (int d = 0; d < D; ++d)
-          previous_mean_velocity_[n][d] = displacement[n * D + d] / grant.dt;
+      previous_mean_velocity_ =
+          previous_mean_velocity(displacement, sent.velocities, grant.dt, previous_window_dt);
+  }
+
+  // (dx + v_sent (dt_prev - dt)) / dt: this window's mean velocity plus the displacement the
+  // fluid missed because v_sent, meant for a window dt_prev, was held over dt (dt_prev = dt for
+  // the first window, whose velocity stands for one as long). With steady windows the mean
+  // velocity dx / dt. Without the payback the fluid's interface drifts from the solid's by
+  // sum (dt / dt_prev - 1) dx_prev under changing windows, and a load times that drift is
+  // energy the coupling creates: on the aluminium baffle with windows alternating 0.48 / 0.25 ms,
+  // 0.0158 J/m by 0.4 s without, 0.0019 J/m with (steady windows: -1.2e-4 J/m).
+  std::vector<Vec<D>> previous_mean_velocity(const std::vector<double>& displacement,
+                                             const std::vector<double>& sent, double dt,
+                                             double previous_dt) const {
+    const double held = previous_dt > 0.0 ? previous_dt : dt;
+    std::vector<Vec<D>> v(interface_->size());
+    for (std::size_t n = 0; n < v.size(); ++n)
+      for (int d = 0; d < D; ++d)
+        v[n][d] = (displacement[n * D + d] + sent[n * D + d] * (held - dt)) / dt;
+    return v;
   }
 
   nlohmann::json energy_summary() const {

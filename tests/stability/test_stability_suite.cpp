@@ -335,6 +335,54 @@ TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
   expect_energy_never_above_the_energy_put_in(o.energy, kCreatedBound);
 }
 
+// The aluminium baffle on coupling windows that do not resolve its first bending mode (~1.5 kHz
+// dry: 0.73 periods per 0.48 ms window). The fluid sees the solid's velocity a window late, a
+// delayed damper that pumps energy into such a mode whenever cos(omega dt) < 0 (solid_solver/
+// solid_coupled_run_damping.hpp). Measured to 0.4 s without the interface damping: steady
+// windows of 0.41, 0.33 and 0.25 ms created 6.1, 11.4 and 7.6 J/m and rang at 144-182 um, 0.48
+// ms (the scene's) 8.1e-3 J/m and 5.6 um, 0.1 ms -4e-5 J/m and 2.5 um: the window's length sets
+// it, not its changes. With it, 0.33 ms: -1.4e-4 J/m, 2.5 um (the rigid-baffle control peaks at
+// 2.05 um). The two tests below, to 0.3 s (~10 s each; before the damping 0.33 ms created 5.1
+// J/m and rang at 170 um by then, alternating windows 5.9 J/m and 174 um):
+//   - a steady window of 0.33 ms (coupling.max_window; cos(omega dt) ~ -1, the worst);
+//   - windows alternating 0.48 / 0.25 ms, made by output times every 0.73 ms (the policy lands
+//     on each: a full window, then the rest), a test-only use of the output interval.
+// Criteria: the tip within the quasi-static target above (3e-5 m), and the energy the coupling
+// creates below 1e-4 of the dam break's m g H / 2 (6.1e-3 J/m): 4 times the largest measured with
+// the damping (1.6e-3 J/m, alternating windows; without the payback of changing windows in
+// solid_coupled_run.cpp 1.3e-2), 1/800 of what the window-late velocity created before.
+CoupledOutcome aluminium_on_windows(const std::string& name, const std::string& window_key) {
+  TempDir out(name);
+  auto sets = kAluminium;
+  sets.insert(sets.end(), {"coupling.scheme=subcycled", "time.end=0.3", window_key});
+  if (window_key.rfind("time.output_interval", 0) != 0) sets.push_back("time.output_interval=0.3");
+  const auto run = fsi_run(out.path(), sets);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  if (run.exit_code != 0) return {};
+  return coupled_outcome(out.path());
+}
+
+void expect_aluminium_at_rest(const CoupledOutcome& o) {
+  ASSERT_GT(o.simulated, 0.0);
+  EXPECT_LT(o.tip_peak, 3e-5);
+  EXPECT_LT(o.energy.max_created, 1e-4 * kDamBreakPotential);
+  EXPECT_LT(o.density_error, 0.10);
+}
+
+TEST(StiffAluminiumBaffle, StaysAtRestOnWindowsThatDoNotResolveItsFirstMode) {
+  const CoupledOutcome o =
+      aluminium_on_windows("stability_aluminium_033", "coupling.max_window=0.00033");
+  print_outcome("aluminium baffle, 0.33 ms windows to 0.3 s", o);
+  expect_aluminium_at_rest(o);
+}
+
+TEST(StiffAluminiumBaffle, StaysAtRestOnAlternatingWindows) {
+  const CoupledOutcome o =
+      aluminium_on_windows("stability_aluminium_alternating", "time.output_interval=0.00073");
+  print_outcome("aluminium baffle, windows alternating 0.48 / 0.25 ms to 0.3 s", o);
+  expect_aluminium_at_rest(o);
+}
+
 // A light flap: the seed's elastic baffle with half the water's density (500 kg/m^3), hit by
 // the dam break. Partitioned explicit coupling becomes unstable when the added mass of the fluid
 // a structure must accelerate outweighs it enough; here `subcycled` is stable, so no up-front
