@@ -1,7 +1,8 @@
 // The fluid's acoustic response to the velocity of each coupled interface point, sent with the
 // loads (InterfaceLoads.impedance) so that the solid can damp, within a coupling window, the
 // part of its interface motion that the fluid does not see (solid_solver/
-// solid_coupled_run_damping.hpp, docs/protocol.md "Interface damping").
+// solid_coupled_run_damping.hpp, coupler/README.md, "Explicit coupling damps what its window
+// cannot see").
 //
 // Eq. 16's interface pressure carries the Riemann dissipation 1/2 beta rho c (U_L - U_R), with
 // U_L - U_R = 2 (v_i - v_a) . e_ia for the mirrored dummy velocity of Eq. 19. With the limiter

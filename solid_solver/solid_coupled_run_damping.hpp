@@ -19,11 +19,13 @@
 // velocity the fluid was sent, `previous_mean`) with half the slope s between the last two
 // window means: v_ref(t) = vbar + beta s (t - t_c), t_c the last window's centre, beta = 1/2.
 // With beta = 0 the damping drags resolved motion back towards a velocity a window old, a
-// first-order added mass of about Z dt per point (the seed's baffle peaked 1.5 % higher and 2.5 %
-// later than with `implicit`); with beta = 1 a point held by its damping repeats the last
+// first-order added mass of about Z dt per point: the seed's baffle (dx = 5 mm) peaked at 0.2391
+// s against 0.2323 s with `implicit`. With beta = 1 a point held by its damping repeats the last
 // windows' trend, vbar_k+1 = 2 vbar_k - vbar_k-1, a double root at 1 that the fluid's feedback
-// made grow (that baffle created 14 J/m by 0.45 s). beta = 1/2 leaves roots 1 and 1/2 in that
-// limit and halves the added mass (measured: docs/protocol.md "Interface damping").
+// makes grow: that baffle's coupling created 2.8 % of the work exchanged. With beta = 3/4 the
+// light flap (density 500) created 1.84 J/m, 170 % of it. beta = 1/2 leaves roots 1 and 1/2 in
+// that limit and halves the added mass: the peak at 0.2323 s, 0.57 % and 1.3 % created
+// (coupler/README.md).
 //
 // Each sub-step applies the impulse the damping alone would give over it, exactly:
 // R_a = -(m_a / h) (I - exp(-Z_a h / m_a)) (v_a - v_ref), stable for any Z_a h / m_a. Its work

@@ -250,10 +250,14 @@ void print_outcome(const char* name, const CoupledOutcome& o) {
 // um, the coupling creating 14 J/m against 2.3 J/m of work on it); with the default now
 // (`previous_mean`, zero acceleration; docs/protocol.md "Which explicit choice") 5.5-6.2 um at most
 // to 0.4 s, and `implicit` gives the rigid-baffle answer (2.08 um). So the fluid's pressure noise
-// is not the cause; the explicit kinematics' feedback is. Not solved by the default: the
-// coupled tip's rms keeps growing, 0.5 um (0.15-0.25 s), 4.8 um (0.35-0.45 s), 19 um (0.55-0.7 s,
-// peak 29 um), and the coupling creates more energy than the work exchanged (8.9e-3 against
-// 3.1e-3 J/m by 0.4 s); the DISABLED_ test below keeps those targets.
+// is not the cause; the explicit kinematics' feedback is: a window-late velocity on a mode the
+// window does not resolve (the tests on other windows below). Before the interface damping
+// (solid_solver/solid_coupled_run_damping.hpp) the coupled tip's rms kept growing, 0.5 um
+// (0.15-0.25 s), 4.8 um (0.35-0.45 s), 19 um (0.55-0.7 s, peak 29 um), and the coupling created
+// more energy than the work exchanged (8.1-8.9e-3 against 2.7-3.1e-3 J/m by 0.4 s). With it:
+// 2.06 um at most to 0.4 s (rms 0.40 um over 0.15-0.25 s, 0.07 um over 0.3-0.4 s), the rigid-
+// baffle answer; the coupling removes energy (-1.2e-4 J/m by 0.4 s; the work exchanged is
+// 1.5e-4 J/m at most).
 struct AluminiumRuns {
   CoupledOutcome subcycled, lockstep;
 };
@@ -306,15 +310,16 @@ TEST(StiffAluminiumBaffle, StaysStableSubcycledAndIsCheaperThanLockstep) {
   // Energy: the solid's balance as in the compliant cases (measured 0.00 % of the work). The
   // coupling's created energy exceeds the tiny work exchanged here (DISABLED_ test below), so
   // it is bounded against the flow's energy instead: 1e-3 of m g H / 2 leaves the flow's
-  // budget unchanged to 0.1 %. Measured 1.3-1.4e-4 (with `predicted`: 0.23).
+  // budget unchanged to 0.1 %. Measured 2.1e-5 J/m = 3.5e-7 of it (before the interface
+  // damping 1.3-1.4e-4; with `predicted`: 0.23).
   EXPECT_LE(s.energy.max_excess, 0.01 * s.energy.peak_work_in);
   EXPECT_LT(s.energy.max_created, 1e-3 * kDamBreakPotential);
 }
 
 // The target set before this account: 10 times the ~3 um estimate from the stagnation pressure
 // rho U^2 ~ 6 kPa (the measured mean load gives 0.6 um, the rigid-baffle run peaks at 2.05 um;
-// the bound is kept, not tightened). Met to 0.4 s (5.5-6.2 um) since the default kinematics
-// changed (115 um before).
+// the bound is kept, not tightened). Met to 0.4 s: 2.06 um with the interface damping (5.5-6.2 um
+// with `previous_mean` alone, 115 um with `predicted`).
 TEST(StiffAluminiumBaffle, StaysNearItsQuasiStaticDeflectionThroughTheImpact) {
   EXPECT_LT(aluminium_runs().subcycled.tip_peak, 3e-5);
 }
