@@ -53,8 +53,10 @@ TEST(ElasticBaffle, FirstPeakComesWithinThePublishedWindow) {
 
 // The band of published amplitudes drawn in the seed's Fig. 11 (PFEM, FEM, SPH, ISPH-TLSPH):
 // 0.035-0.055 m. Measured at dx = 5 mm with the scene's clamp held at the floor's surface:
-// 0.0526 m at 0.231 s with the default interface kinematics (previous window's mean velocity,
-// no acceleration; 0.0522 m at 0.232 s with the earlier `predicted`) (before issue 10, with the
+// 0.0530 m at 0.232 s with the default interface kinematics (previous window's mean velocity,
+// no acceleration, the interface damping of solid_solver/solid_coupled_run_damping.hpp; 0.0524-
+// 0.0526 m at 0.231 s without the damping, 0.0527 m at 0.232 s with `implicit`, 0.0522 m at
+// 0.232 s with the earlier `predicted`) (before issue 10, with the
 // clamp by particles and the window-old interface velocity: 0.0585 m, outside the band). The
 // resolution study of the solid (README, "Validation (coupled)") shows what remains: at a fluid dx
 // of 2.5 mm the peak is 0.0566 m with the seed's treatment, 0.0520 m with the mirrored clamp,

@@ -13,9 +13,11 @@ namespace {
 
 using namespace fsi_test;
 
-// Measured with the default (`previous_mean`, zero acceleration): the work exchanged (largest
-// cumulative work on the baffle) 1.247 J/m; the coupling's cumulative created energy at most
-// 0.0139 J/m (1.1 %), +9.0e-4 J/m at the end; the solid's energy above the work put in at most
+// Measured with the default (`previous_mean`, zero acceleration, the interface damping of
+// solid_solver/solid_coupled_run_damping.hpp, whose work is part of the account): the work
+// exchanged (largest cumulative work on the baffle) 1.267 J/m; the coupling's cumulative created
+// energy at most 7.2e-3 J/m (0.57 %), +2.5e-3 J/m at the end; the solid's energy above the work
+// put in at most 8.3e-4 J/m (0.07 %). Without the damping: 1.247, 0.0139 (1.1 %), +9.0e-4 and
 // 1.9e-3 J/m (0.15 %). The bound 2 % is the stability suite's (justified there: first-order
 // error ~ window / load rise time ~ 0.6 %); to 0.5 s the earlier `predicted` default created
 // 3.67 J/m here (251 % of the 1.46 J/m exchanged in that run), `start` 0.139 J/m (11 %), so the

@@ -326,7 +326,10 @@ TEST(StiffAluminiumBaffle, StaysNearItsQuasiStaticDeflectionThroughTheImpact) {
 
 // Targets: at rest over a longer run (measured with `previous_mean` + zero to 0.7 s: 29 um, and
 // growing), and the coupling creating less than 2 % of the work exchanged, as on the compliant
-// baffles (measured 283-287 %; `implicit` -0.6 %). ~70 s.
+// baffles (measured 283-287 %; `implicit` -0.6 %). ~70 s. With the interface damping, to 0.6 s:
+// 2.06 um at most (0.38 um after 0.4 s); created at most 2.1e-5 J/m, 14 % of the 1.5e-4 J/m
+// exchanged (not met; -1.2e-4 at the end). The run to 0.7 s now stops at 0.61 s: a splash leaves
+// the domain at its top right corner (so does the branch base's, at 0.606 s).
 TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
   TempDir out("stability_aluminium_long");
   auto sets = kAluminium;
