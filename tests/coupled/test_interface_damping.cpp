@@ -40,16 +40,20 @@ solids:
       coupling: {}
 )";
 
+void build_plate(SolidSystem<2>& system) {
+  const auto document = sph::SceneDocument::from_string(kScene, "damping");
+  SolidScene<2> scene = read_solid_scene<2>(document.root());
+  for (auto& setup : scene.bodies) system.add_body(std::move(setup));
+  system.initialise();
+}
+
 struct Relaxed {
   double u_over_initial = 0.0, w_error = 0.0, work = 0.0, kinetic_change = 0.0;
 };
 
 Relaxed relax(double zh_over_m, int steps) {
-  const auto document = sph::SceneDocument::from_string(kScene, "damping");
-  SolidScene<2> scene = read_solid_scene<2>(document.root());
   SolidSystem<2> system;
-  for (auto& setup : scene.bodies) system.add_body(std::move(setup));
-  system.initialise();
+  build_plate(system);
   SolidBody<2>& plate = *system.bodies()[0];
   const double u = 0.3, w = -0.2;
   for (auto& v : plate.velocity()) v = sph::Vec<2>(u, w);
@@ -104,11 +108,8 @@ TEST(InterfaceDamping, StaysStableAtAStepFarBeyondAnExplicitDampersLimit) {
 }
 
 TEST(InterfaceDamping, IsOffWithoutAnImpedance) {
-  const auto document = sph::SceneDocument::from_string(kScene, "damping");
-  SolidScene<2> scene = read_solid_scene<2>(document.root());
   SolidSystem<2> system;
-  for (auto& setup : scene.bodies) system.add_body(std::move(setup));
-  system.initialise();
+  build_plate(system);
   const SolidInterface<2> interface(system);
   coupler::Loads loads;
   loads.dimension = 2;
