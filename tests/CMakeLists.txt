@@ -56,7 +56,7 @@ if(TARGET fluid_tests AND TARGET fluid_solver)
 endif()
 # Coupled runs through the broker: real processes over real ZeroMQ sockets.
 if(TARGET fsi AND TARGET fluid_solver AND TARGET solid_solver)
-  fsi_test_suite(coupled_tests coupled sph solid_core)
+  fsi_test_suite(coupled_tests coupled sph solid_core fluid_core)
   if(TARGET coupled_tests)
     add_dependencies(coupled_tests fsi fluid_solver solid_solver)
   endif()
