@@ -399,7 +399,8 @@ TEST(StiffAluminiumBaffle, StaysAtRestOnAlternatingWindows) {
 // baffle peaks at 0.0526 m. Criteria: completes, density within 10 %, energy (above). Measured
 // energy: work exchanged 0.969 J/m (subcycled), 0.976 (implicit); created at most 6.4e-3 J/m
 // (0.66 %) and 3.5e-6 J/m; the solid above the work put in by at most 6.7e-4 J/m (0.07 %) and
-// 6.9e-7 J/m. ~12 s and ~26 s.
+// 6.9e-7 J/m. With the interface damping (subcycled): tip peak 0.0438 m at 0.222 s, created at
+// most 1.25e-2 J/m (1.3 %), the solid above the work by 6.2e-5 J/m. ~12 s and ~26 s.
 CoupledOutcome light_flap(const std::string& scheme, const std::string& end) {
   TempDir out("stability_light_flap_" + scheme);
   const auto run = fsi_run(out.path(), {"resolution.dx=0.005", "coupling.scheme=" + scheme,
@@ -437,8 +438,9 @@ TEST(Stability, LightFlapHitByTheDamBreakIsStableWithImplicitCoupling) {
 // it yields at the root and stays bent. The common criteria, and the energy account with the
 // plastic work and the fracture release inside the solid's balance. Measured: tip peak 0.0750 m
 // at 0.316 s (0.0740 m at 0.45 s, tests/coupled), work exchanged 1.54 J/m, created at most
-// 0.015 J/m (1.0 %), the solid above the work put in by at most 0.16 %. `implicit` refuses it
-// (fracture state is not checkpointed). ~13 s.
+// 0.015 J/m (1.0 %), the solid above the work put in by at most 0.16 %. With the interface
+// damping: tip peak 0.0747 m, created at most 7.0e-3 J/m (0.46 %), the solid above by 0.08 %.
+// `implicit` refuses it (fracture state is not checkpointed). ~13 s.
 TEST(Stability, ElastoplasticBaffleYieldsUnderTheDamBreakAndStaysBent) {
   TempDir out("stability_elastoplastic");
   const auto run = fsi_run(out.path(),
