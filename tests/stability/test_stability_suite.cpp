@@ -250,10 +250,14 @@ void print_outcome(const char* name, const CoupledOutcome& o) {
 // um, the coupling creating 14 J/m against 2.3 J/m of work on it); with the default now
 // (`previous_mean`, zero acceleration; docs/protocol.md "Which explicit choice") 5.5-6.2 um at most
 // to 0.4 s, and `implicit` gives the rigid-baffle answer (2.08 um). So the fluid's pressure noise
-// is not the cause; the explicit kinematics' feedback is. Not solved by the default: the
-// coupled tip's rms keeps growing, 0.5 um (0.15-0.25 s), 4.8 um (0.35-0.45 s), 19 um (0.55-0.7 s,
-// peak 29 um), and the coupling creates more energy than the work exchanged (8.9e-3 against
-// 3.1e-3 J/m by 0.4 s); the DISABLED_ test below keeps those targets.
+// is not the cause; the explicit kinematics' feedback is: a window-late velocity on a mode the
+// window does not resolve (the tests on other windows below). Before the interface damping
+// (solid_solver/solid_coupled_run_damping.hpp) the coupled tip's rms kept growing, 0.5 um
+// (0.15-0.25 s), 4.8 um (0.35-0.45 s), 19 um (0.55-0.7 s, peak 29 um), and the coupling created
+// more energy than the work exchanged (8.1-8.9e-3 against 2.7-3.1e-3 J/m by 0.4 s). With it:
+// 2.06 um at most to 0.4 s (rms 0.40 um over 0.15-0.25 s, 0.07 um over 0.3-0.4 s), the rigid-
+// baffle answer; the coupling removes energy (-1.2e-4 J/m by 0.4 s; the work exchanged is
+// 1.5e-4 J/m at most).
 struct AluminiumRuns {
   CoupledOutcome subcycled, lockstep;
 };
@@ -306,22 +310,26 @@ TEST(StiffAluminiumBaffle, StaysStableSubcycledAndIsCheaperThanLockstep) {
   // Energy: the solid's balance as in the compliant cases (measured 0.00 % of the work). The
   // coupling's created energy exceeds the tiny work exchanged here (DISABLED_ test below), so
   // it is bounded against the flow's energy instead: 1e-3 of m g H / 2 leaves the flow's
-  // budget unchanged to 0.1 %. Measured 1.3-1.4e-4 (with `predicted`: 0.23).
+  // budget unchanged to 0.1 %. Measured 2.1e-5 J/m = 3.5e-7 of it (before the interface
+  // damping 1.3-1.4e-4; with `predicted`: 0.23).
   EXPECT_LE(s.energy.max_excess, 0.01 * s.energy.peak_work_in);
   EXPECT_LT(s.energy.max_created, 1e-3 * kDamBreakPotential);
 }
 
 // The target set before this account: 10 times the ~3 um estimate from the stagnation pressure
 // rho U^2 ~ 6 kPa (the measured mean load gives 0.6 um, the rigid-baffle run peaks at 2.05 um;
-// the bound is kept, not tightened). Met to 0.4 s (5.5-6.2 um) since the default kinematics
-// changed (115 um before).
+// the bound is kept, not tightened). Met to 0.4 s: 2.06 um with the interface damping (5.5-6.2 um
+// with `previous_mean` alone, 115 um with `predicted`).
 TEST(StiffAluminiumBaffle, StaysNearItsQuasiStaticDeflectionThroughTheImpact) {
   EXPECT_LT(aluminium_runs().subcycled.tip_peak, 3e-5);
 }
 
 // Targets: at rest over a longer run (measured with `previous_mean` + zero to 0.7 s: 29 um, and
 // growing), and the coupling creating less than 2 % of the work exchanged, as on the compliant
-// baffles (measured 283-287 %; `implicit` -0.6 %). ~70 s.
+// baffles (measured 283-287 %; `implicit` -0.6 %). ~70 s. With the interface damping, to 0.6 s:
+// 2.06 um at most (0.38 um after 0.4 s); created at most 2.1e-5 J/m, 14 % of the 1.5e-4 J/m
+// exchanged (not met; -1.2e-4 at the end). The run to 0.7 s now stops at 0.61 s: a splash leaves
+// the domain at its top right corner (so does the branch base's, at 0.606 s).
 TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
   TempDir out("stability_aluminium_long");
   auto sets = kAluminium;
@@ -335,6 +343,54 @@ TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
   expect_energy_never_above_the_energy_put_in(o.energy, kCreatedBound);
 }
 
+// The aluminium baffle on coupling windows that do not resolve its first bending mode (~1.5 kHz
+// dry: 0.73 periods per 0.48 ms window). The fluid sees the solid's velocity a window late, a
+// delayed damper that pumps energy into such a mode whenever cos(omega dt) < 0 (solid_solver/
+// solid_coupled_run_damping.hpp). Measured to 0.4 s without the interface damping: steady
+// windows of 0.41, 0.33 and 0.25 ms created 6.1, 11.4 and 7.6 J/m and rang at 144-182 um, 0.48
+// ms (the scene's) 8.1e-3 J/m and 5.6 um, 0.1 ms -4e-5 J/m and 2.5 um: the window's length sets
+// it, not its changes. With it, 0.33 ms: -1.4e-4 J/m, 2.5 um (the rigid-baffle control peaks at
+// 2.05 um). The two tests below, to 0.3 s (~10 s each; before the damping 0.33 ms created 5.1
+// J/m and rang at 170 um by then, alternating windows 5.9 J/m and 174 um):
+//   - a steady window of 0.33 ms (coupling.max_window; cos(omega dt) ~ -1, the worst);
+//   - windows alternating 0.48 / 0.25 ms, made by output times every 0.73 ms (the policy lands
+//     on each: a full window, then the rest), a test-only use of the output interval.
+// Criteria: the tip within the quasi-static target above (3e-5 m), and the energy the coupling
+// creates below 1e-4 of the dam break's m g H / 2 (6.1e-3 J/m): 4 times the largest measured with
+// the damping (1.6e-3 J/m, alternating windows; without the payback of changing windows in
+// solid_coupled_run.cpp 1.3e-2), 1/800 of what the window-late velocity created before.
+CoupledOutcome aluminium_on_windows(const std::string& name, const std::string& window_key) {
+  TempDir out(name);
+  auto sets = kAluminium;
+  sets.insert(sets.end(), {"coupling.scheme=subcycled", "time.end=0.3", window_key});
+  if (window_key.rfind("time.output_interval", 0) != 0) sets.push_back("time.output_interval=0.3");
+  const auto run = fsi_run(out.path(), sets);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  if (run.exit_code != 0) return {};
+  return coupled_outcome(out.path());
+}
+
+void expect_aluminium_at_rest(const CoupledOutcome& o) {
+  ASSERT_GT(o.simulated, 0.0);
+  EXPECT_LT(o.tip_peak, 3e-5);
+  EXPECT_LT(o.energy.max_created, 1e-4 * kDamBreakPotential);
+  EXPECT_LT(o.density_error, 0.10);
+}
+
+TEST(StiffAluminiumBaffle, StaysAtRestOnWindowsThatDoNotResolveItsFirstMode) {
+  const CoupledOutcome o =
+      aluminium_on_windows("stability_aluminium_033", "coupling.max_window=0.00033");
+  print_outcome("aluminium baffle, 0.33 ms windows to 0.3 s", o);
+  expect_aluminium_at_rest(o);
+}
+
+TEST(StiffAluminiumBaffle, StaysAtRestOnAlternatingWindows) {
+  const CoupledOutcome o =
+      aluminium_on_windows("stability_aluminium_alternating", "time.output_interval=0.00073");
+  print_outcome("aluminium baffle, windows alternating 0.48 / 0.25 ms to 0.3 s", o);
+  expect_aluminium_at_rest(o);
+}
+
 // A light flap: the seed's elastic baffle with half the water's density (500 kg/m^3), hit by
 // the dam break. Partitioned explicit coupling becomes unstable when the added mass of the fluid
 // a structure must accelerate outweighs it enough; here `subcycled` is stable, so no up-front
@@ -343,7 +399,8 @@ TEST(StiffAluminiumBaffle, DISABLED_StaysNearRestAndCreatesLittleEnergy) {
 // baffle peaks at 0.0526 m. Criteria: completes, density within 10 %, energy (above). Measured
 // energy: work exchanged 0.969 J/m (subcycled), 0.976 (implicit); created at most 6.4e-3 J/m
 // (0.66 %) and 3.5e-6 J/m; the solid above the work put in by at most 6.7e-4 J/m (0.07 %) and
-// 6.9e-7 J/m. ~12 s and ~26 s.
+// 6.9e-7 J/m. With the interface damping (subcycled): tip peak 0.0438 m at 0.222 s, created at
+// most 1.25e-2 J/m (1.3 %), the solid above the work by 6.2e-5 J/m. ~12 s and ~26 s.
 CoupledOutcome light_flap(const std::string& scheme, const std::string& end) {
   TempDir out("stability_light_flap_" + scheme);
   const auto run = fsi_run(out.path(), {"resolution.dx=0.005", "coupling.scheme=" + scheme,
@@ -381,8 +438,9 @@ TEST(Stability, LightFlapHitByTheDamBreakIsStableWithImplicitCoupling) {
 // it yields at the root and stays bent. The common criteria, and the energy account with the
 // plastic work and the fracture release inside the solid's balance. Measured: tip peak 0.0750 m
 // at 0.316 s (0.0740 m at 0.45 s, tests/coupled), work exchanged 1.54 J/m, created at most
-// 0.015 J/m (1.0 %), the solid above the work put in by at most 0.16 %. `implicit` refuses it
-// (fracture state is not checkpointed). ~13 s.
+// 0.015 J/m (1.0 %), the solid above the work put in by at most 0.16 %. With the interface
+// damping: tip peak 0.0747 m, created at most 7.0e-3 J/m (0.46 %), the solid above by 0.08 %.
+// `implicit` refuses it (fracture state is not checkpointed). ~13 s.
 TEST(Stability, ElastoplasticBaffleYieldsUnderTheDamBreakAndStaysBent) {
   TempDir out("stability_elastoplastic");
   const auto run = fsi_run(out.path(),
