@@ -72,7 +72,9 @@ double particles(const nlohmann::json& summary) {
 }
 
 void throughput(const std::string& label, const std::string& scene,
-                const std::vector<std::string>& overrides, const fs::path& work, int repeat) {
+                const std::vector<std::string>& overrides, const fs::path& work, int repeat,
+                const std::string& only) {
+  if (label.find(only) == std::string::npos) return;
   double rate[3] = {0.0, 0.0, 0.0}, cpu_rate[3] = {0.0, 0.0, 0.0};
   double bytes = 0.0, n = 0.0;
   std::string directory = label;  // a file-name-safe version of the label
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
   std::vector<double> scales = {100, 30, 10};
   std::string work = (fs::temp_directory_path() / "fsi_solid_bench").string();
   bool skip_ice = false, skip_throughput = false;
+  std::string only;  // throughput cases whose label contains this
   int repeat = 1, ice_threads = 2;
   std::size_t serial_threshold = solid::loop_policy().serial_threshold;
   std::size_t grain = solid::loop_policy().grain_size;
@@ -154,6 +157,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--work", work, "scratch output directory")->capture_default_str();
+  app.add_option("--only", only, "throughput: only the cases whose label contains this text");
   app.add_flag("--skip-ice", skip_ice, "throughput only");
   app.add_flag("--skip-throughput", skip_throughput, "ice beam only");
   CLI11_PARSE(app, argc, argv);
@@ -164,14 +168,20 @@ int main(int argc, char** argv) {
   if (!skip_throughput) {
     std::printf("TLSPH throughput (velocity Verlet step, output at the scene intervals)\n");
     throughput("oscillating plate H/dx=10", "oscillating_plate.yaml", {"time.end=0.2"}, work,
-               repeat);
+               repeat, only);
     throughput("oscillating plate H/dx=20", "oscillating_plate.yaml",
-               {"time.end=0.05", "resolution.dx=0.001"}, work, repeat);
+               {"time.end=0.05", "resolution.dx=0.001"}, work, repeat, only);
     throughput("notched beam scheme 4, dx 0.423 mm", "notched_beam_scheme4.yaml",
-               {"time.end=0.00005"}, work, repeat);
-    // SPHinXsys's oscillating beam (St. Venant-Kirchhoff, no damping, no hourglass control).
+               {"time.end=0.00005"}, work, repeat, only);
+    // SPHinXsys's oscillating beam (St. Venant-Kirchhoff, no damping, no hourglass control),
+    // and the same beam with hourglass control on: the goal of issue 12 item 4 is 14 M
+    // particle-steps/s on 2 threads with it.
     throughput("SPHinXsys oscillating beam", "bench/solid/oscillating_beam_sphinxsys.yaml",
-               {"time.end=0.2"}, work, repeat);
+               {"time.end=0.2"}, work, repeat, only);
+    throughput("SPHinXsys oscillating beam + hourglass control",
+               "bench/solid/oscillating_beam_sphinxsys.yaml",
+               {"time.end=0.2", "solids[0].effects={hourglass_control: {coefficient: 10}}"}, work,
+               repeat, only);
     // A body as small as the dam-break baffle (0.012 x 0.08 m at dx 2.5 mm: 160 particles).
     throughput(
         "small body (baffle-sized, 160)", "oscillating_plate.yaml",
@@ -179,7 +189,7 @@ int main(int argc, char** argv) {
          "solids[0].shape={box: {lower: [-0.01, -0.006], upper: [0.07, 0.006]}}",
          "solids[0].constraints[0].region={box: {lower: [-0.02, -0.01], upper: [0.0, 0.01]}}",
          "solids[0].initial_velocity.y=0.1*x", "probes[0].point=[0.07, 0.0]"},
-        work, repeat);
+        work, repeat, only);
   }
   if (!skip_ice) {
     std::printf(
