@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "solid_solver/correction_matrix.hpp"
 #include "solid_solver/deformation_gradient.hpp"
@@ -230,15 +231,23 @@ void SolidBody<D>::compute_acceleration(double step) {
 template <int D>
 template <class Weight>
 Vec<D> SolidBody<D>::hourglass_force_on(std::size_t i, const Weight& weight) const {
-  const auto& x = stencil_position();
-  const auto& F = *deformation_gradient_;
+  // Raw pointers and a local sum: with the vectors reached through `this` and the sum in the
+  // returned object, GCC must assume the sum's stores alias the fields and reloads every data
+  // pointer (and stores the sum) once per entry. Same sums in the same order.
+  const Vec<D>* x = stencil_position().data();
+  const Mat<D>* F = deformation_gradient_->data();
+  const std::uint32_t* neighbour = neighbours_.neighbour.data();
+  const Vec<D>* separation = neighbours_.separation.data();
+  const double* scale = hourglass_scale_.data();
+  const std::size_t end = neighbours_.offsets[i + 1];
+  const Mat<D> F_i = F[i];
+  const Vec<D> x_i = x[i];
   Vec<D> force = Vec<D>::Zero();
-  for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
+  for (std::size_t k = neighbours_.offsets[i]; k < end; ++k) {
     const double w = weight(k);
     if (w == 0.0) continue;
-    const std::size_t j = neighbours_.neighbour[k];
-    force += hourglass_force<D>(F[i], F[j], neighbours_.separation[k], x[j] - x[i],
-                                w * hourglass_scale_[k]);
+    const std::size_t j = neighbour[k];
+    force += hourglass_force<D>(F_i, F[j], separation[k], x[j] - x_i, w * scale[k]);
   }
   return force;
 }
