@@ -26,9 +26,12 @@ struct HourglassParameters {
 };
 
 // Force on particle i from pair (i, j); `scale` = alpha/2 E V_i V_j W(|X_ij|) / |X_ij|^2.
+// Forced inline, for the same reason as internal_force_term (momentum.hpp).
 template <int D>
-Vec<D> hourglass_force(const Mat<D>& F_i, const Mat<D>& F_j, const Vec<D>& reference_separation,
-                       const Vec<D>& current_separation, double scale) {
+[[gnu::always_inline]] inline Vec<D> hourglass_force(const Mat<D>& F_i, const Mat<D>& F_j,
+                                                     const Vec<D>& reference_separation,
+                                                     const Vec<D>& current_separation,
+                                                     double scale) {
   // delta x / |x| = ((e . x) / |x|^2) x with e the prediction error: no square root needed.
   const double length2 = current_separation.squaredNorm();
   if (length2 == 0.0) return Vec<D>::Zero();

@@ -200,7 +200,16 @@ void SolidBody<D>::compute_acceleration(double step) {
         (*acceleration_)[i].setZero();
         return;
       }
-      Vec<D> force = internal_force(i);
+      // The internal and hourglass forces share one pass over the pairs when both are pair
+      // sums of the first-order formulation (each keeps its own sum, in entry order).
+      Vec<D> hourglass = Vec<D>::Zero();
+      Vec<D> force;
+      if (hourglass_ && !pair_gradients_) {
+        force = internal_and_hourglass_force_on(i, weight, hourglass);
+      } else {
+        force = internal_force(i);
+        if (hourglass_) hourglass = hourglass_force_on(i, weight);
+      }
       // Chain rule of the image: f_j = f_j(direct) - sum_g w_gj f_g (clamp_mirror.hpp).
       if (!ghosts_.empty())
         for (std::size_t k = imaged_offsets_[i]; k < imaged_offsets_[i + 1]; ++k)
@@ -209,7 +218,7 @@ void SolidBody<D>::compute_acceleration(double step) {
       if (hourglass_) {
         // Trapezoidal work over the step, as velocity Verlet moves the particle:
         // (f_n + f_n+1) / 2 . (x_n+1 - x_n), with x_n+1 - x_n = dt v_n+1/2 (the velocity now).
-        const Vec<D> f = hourglass_force_on(i, weight);
+        const Vec<D>& f = hourglass;
         hourglass_power_[i] = 0.5 * ((*hourglass_force_)[i] + f).dot((*velocity_)[i]);
         (*hourglass_force_)[i] = f;
         a += f / (*mass_)[i];
@@ -250,6 +259,36 @@ Vec<D> SolidBody<D>::hourglass_force_on(std::size_t i, const Weight& weight) con
     force += hourglass_force<D>(F_i, F[j], separation[k], x[j] - x_i, w * scale[k]);
   }
   return force;
+}
+
+template <int D>
+template <class Weight>
+Vec<D> SolidBody<D>::internal_and_hourglass_force_on(std::size_t i, const Weight& weight,
+                                                     Vec<D>& hourglass) const {
+  // hourglass_force_on and internal_acceleration's loops in one (same terms, same order).
+  const Vec<D>* x = stencil_position().data();
+  const Mat<D>* F = deformation_gradient_->data();
+  const Mat<D>* corrected_stress = corrected_stress_->data();
+  const double* V = volume_->data();
+  const std::uint32_t* neighbour = neighbours_.neighbour.data();
+  const Vec<D>* separation = neighbours_.separation.data();
+  const Vec<D>* gradient = neighbours_.gradient.data();
+  const double* scale = hourglass_scale_.data();
+  const std::size_t end = neighbours_.offsets[i + 1];
+  const Mat<D> F_i = F[i];
+  const Mat<D> corrected_stress_i = corrected_stress[i];
+  const Vec<D> x_i = x[i];
+  Vec<D> sum = Vec<D>::Zero(), force = Vec<D>::Zero();
+  for (std::size_t k = neighbours_.offsets[i]; k < end; ++k) {
+    const double w = weight(k);
+    if (w == 0.0) continue;
+    const std::size_t j = neighbour[k];
+    sum += internal_force_term<D>(w * V[j], corrected_stress_i, corrected_stress[j], gradient[k]);
+    force += hourglass_force<D>(F_i, F[j], separation[k], x[j] - x_i, w * scale[k]);
+  }
+  hourglass = force;
+  const double m_i = (*mass_)[i];
+  return m_i * internal_acceleration_of_sum<D>(V[i], m_i, sum);
 }
 
 template <int D>

@@ -186,6 +186,11 @@ class SolidBody {
   }
   template <class Weight>
   Vec<D> hourglass_force_on(std::size_t i, const Weight& weight) const;
+  // The internal force (m_i times Eq. 11/24) of particle i, and its hourglass force into
+  // `hourglass`, from one pass over its pairs (first-order formulation only).
+  template <class Weight>
+  Vec<D> internal_and_hourglass_force_on(std::size_t i, const Weight& weight,
+                                         Vec<D>& hourglass) const;
 
   std::string name_;
   GradientFormulation formulation_;
