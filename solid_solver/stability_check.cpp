@@ -15,12 +15,14 @@ std::optional<Instability> first_instability(const SolidBody<D>& body, double ti
   const std::vector<double>* damage =
       body.storage().has_scalar("damage") ? &body.storage().scalar("damage") : nullptr;
   for (std::size_t i = 0; i < body.size(); ++i) {
-    // Cheap tests first; the message is built only for the particle that fails.
+    // Cheap tests first; the message is built only for the particle that fails. Whether the
+    // particle carries stress (B0's fuzzy zero test, its damage) matters only when det F <= 0,
+    // which a running body almost never has, so it is asked only then.
     const bool finite = x[i].allFinite() && v[i].allFinite();
     const bool inside = finite && domain.contains(x[i]);
-    const bool carries_stress = !B[i].isZero() && (!damage || (*damage)[i] < 1.0);
     const double J = F[i].determinant();
-    if (finite && inside && (!carries_stress || J > 0.0)) continue;
+    if (finite && inside && (J > 0.0 || B[i].isZero() || (damage && !((*damage)[i] < 1.0))))
+      continue;
     std::ostringstream message;
     message.precision(6);
     message << "body '" << body.name() << "' particle id " << body.storage().ids()[i]
