@@ -71,14 +71,19 @@ void SolidBody<D>::kick(double half_step) {
 
 template <int D>
 void SolidBody<D>::drift(double step) {
-  auto& x = *position_;
-  auto& s = *displacement_;
-  const auto& x0 = *reference_position_;
-  const auto& v = *velocity_;
+  for_each_particle(size(), [&](std::size_t i) { drift_particle(i, step); });
+}
+
+template <int D>
+void SolidBody<D>::kick_and_drift(double half_step, double step) {
+  auto& v = *velocity_;
+  const auto& a = *acceleration_;
   for_each_particle(size(), [&](std::size_t i) {
-    x[i] += step * v[i];
-    s[i] = x[i] - x0[i];  // Eq. 5
+    v[i] += half_step * a[i];
+    if (!constrained_[i]) drift_particle(i, step);
   });
+  apply_constraints();
+  for (auto i : constrained_particles_) drift_particle(i, step);
 }
 
 template <int D>

@@ -141,6 +141,9 @@ class SolidBody {
   // --- stages of a step (velocity Verlet: kick, drift, forces, kick) ---
   void kick(double half_step);  // v += dt/2 a, then the velocity constraints
   void drift(double step);      // r += dt v
+  // kick then drift in one pass over the particles (the constrained ones drift after the
+  // constraints have set their velocity, as in kick(); drift()): the same values, one loop less.
+  void kick_and_drift(double half_step, double step);
   // F (Eq. 13), stress from the model (+ damping), P B0 and density rho0 / J.
   void compute_stress(double step);
   // Eq. 23 damage and chain update; re-evaluates B0 where chains changed. Returns true if
@@ -171,6 +174,10 @@ class SolidBody {
       fn(FullChains{});
   }
   void apply_constraints();
+  void drift_particle(std::size_t i, double step) {
+    (*position_)[i] += step * (*velocity_)[i];
+    (*displacement_)[i] = (*position_)[i] - (*reference_position_)[i];  // Eq. 5
+  }
   void build_clamp_images();
   // Displacement, velocity and position as the stencils see them: the particles' own, except
   // that a mirrored clamp's particles take the image of the free material (clamp_mirror.hpp).
@@ -219,7 +226,8 @@ class SolidBody {
   std::optional<SettlingParameters> settling_;
   double settling_work_ = 0.0;
   std::vector<VelocityConstraint<D>> constraints_;
-  std::vector<unsigned char> constrained_;  // bit d: axis d of this particle is imposed
+  std::vector<unsigned char> constrained_;            // bit d: axis d of this particle is imposed
+  std::vector<std::uint32_t> constrained_particles_;  // those with any axis imposed, ascending
   // Mirrored clamp particles ("ghosts"): u_g = -sum_k weight_k u_source_k in the stencils; per
   // particle, the ghosts that image it (for the chain rule of the force), and the force the free
   // material's stresses exert on each ghost.

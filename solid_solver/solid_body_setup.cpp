@@ -103,6 +103,8 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
   constrained_.assign(n, 0);
   for (const auto& constraint : constraints_)
     for (auto p : constraint.particles) constrained_[p] |= constraint.axes;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (constrained_[i]) constrained_particles_.push_back(i);
   build_clamp_images();
 
   // Eq. 9, once, in the reference configuration.

@@ -61,10 +61,7 @@ void SolidSystem<D>::step(double dt) {
   sph::StageTimers& timers = timers_ ? *timers_ : own_timers_;
   {
     auto scope = timers.scope("integration");
-    for (auto* body : body_pointers_) {
-      body->kick(0.5 * dt);
-      body->drift(dt);
-    }
+    for (auto* body : body_pointers_) body->kick_and_drift(0.5 * dt, dt);
   }
   compute_forces(chains_changed_, dt);
   {
