@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "solid_solver/correction_matrix.hpp"
 #include "solid_solver/deformation_gradient.hpp"
+#include "solid_solver/hourglass_force_sse2.hpp"
 #include "solid_solver/momentum.hpp"
 #include "solid_solver/parallel_for.hpp"
 
@@ -284,7 +286,23 @@ Vec<D> SolidBody<D>::internal_and_hourglass_force_on(std::size_t i, const Weight
   const Mat<D> corrected_stress_i = corrected_stress[i];
   const Vec<D> x_i = x[i];
   Vec<D> sum = Vec<D>::Zero(), force = Vec<D>::Zero();
-  for (std::size_t k = neighbours_.offsets[i]; k < end; ++k) {
+  std::size_t k = neighbours_.offsets[i];
+#if defined(__SSE2__)
+  if constexpr (D == 2 && std::is_same_v<Weight, FullChains>) {
+    // Two pairs per step of the loop (hourglass_force_sse2.hpp); the sums stay in entry order.
+    for (; k + 1 < end; k += 2) {
+      const std::size_t a = neighbour[k], b = neighbour[k + 1];
+      sum += internal_force_term<D>(V[a], corrected_stress_i, corrected_stress[a], gradient[k]);
+      sum += internal_force_term<D>(V[b], corrected_stress_i, corrected_stress[b], gradient[k + 1]);
+      Vec<D> f_a, f_b;
+      hourglass_force_two(F_i, F[a], F[b], separation[k], separation[k + 1], x[a] - x_i, x[b] - x_i,
+                          scale + k, f_a, f_b);
+      force += f_a;
+      force += f_b;
+    }
+  }
+#endif
+  for (; k < end; ++k) {
     const double w = weight(k);
     if (w == 0.0) continue;
     const std::size_t j = neighbour[k];
