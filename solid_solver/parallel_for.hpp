@@ -24,18 +24,26 @@ inline LoopPolicy& loop_policy() {
   return policy;
 }
 
+// Calls body(begin, end) on consecutive ranges that together cover [0, n): one range when the
+// loop is serial, the parallel chunks otherwise. For loops that want two passes over a chunk.
+template <class Body>
+void for_each_block(std::size_t n, const Body& body) {
+  const LoopPolicy& policy = loop_policy();
+  if (n < policy.serial_threshold) {
+    body(std::size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, policy.grain_size),
+      [&](const tbb::blocked_range<std::size_t>& range) { body(range.begin(), range.end()); });
+}
+
 // Calls body(i) for every i in [0, n).
 template <class Body>
 void for_each_particle(std::size_t n, const Body& body) {
-  const LoopPolicy& policy = loop_policy();
-  if (n < policy.serial_threshold) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, policy.grain_size),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) body(i);
-                    });
+  for_each_block(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) body(i);
+  });
 }
 
 }  // namespace solid

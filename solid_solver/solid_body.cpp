@@ -96,56 +96,69 @@ void SolidBody<D>::compute_stress(double step) {
   update_stencil_fields();
   const std::vector<Vec<D>>& displacement = stencil_displacement();
   const std::vector<Vec<D>>& velocity = stencil_velocity();
+  const bool need_rate = damping_ || stiffness_damping;
   with_chain_weight([&](const auto& weight) {
     const auto& V = *volume_;
-    for_each_particle(size(), [&](std::size_t i) {
-      const Mat<D>& B = (*correction_)[i];
-      Mat<D>& F = (*deformation_gradient_)[i];
-      Mat<D> rate_of_F;
-      if (pair_gradients_) {
-        F = Mat<D>::Identity() + pair_gradient<D>(i, neighbours_, *pair_gradients_, displacement);
-        if (damping_ || stiffness_damping)
-          rate_of_F = pair_gradient<D>(i, neighbours_, *pair_gradients_, velocity);
-      } else if (fracture_) {
-        // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
-        // velocity: between chain events the increment equals that of the total form exactly,
-        // and when chains break F stays continuous (see fracture_chains.hpp).
-        rate_of_F = deformation_gradient_rate<D>(i, neighbours_, V, velocity, B, weight);
-        F += step * rate_of_F;
-      } else if (damping_ || stiffness_damping) {
-        deformation_gradient_and_rate<D>(i, neighbours_, V, displacement, velocity, B, weight, F,
-                                         rate_of_F);
-      } else {
-        F = solid::deformation_gradient<D>(i, neighbours_, V, displacement, B, weight);
-      }
-      Mat<D> P = model_->first_piola_stress(i, F);
-      if (damping_) {
-        const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
-        P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
-        damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
-      }
-      if (rayleigh_) {
-        // Mass term: power alpha rho0 |v|^2 per unit reference volume, with the mid-step
-        // velocity that compute_acceleration's drag -alpha v also uses.
-        double power = rayleigh_->alpha * density_ * (*velocity_)[i].squaredNorm();
-        if (stiffness_damping) {
-          const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
-          P += stiffness_proportional_first_piola<D>(F, strain_rate, rayleigh_->beta, lambda, mu);
-          power +=
-              stiffness_proportional_dissipation_rate<D>(strain_rate, rayleigh_->beta, lambda, mu);
+    // Per chunk, F (the pair sums) of every particle first, then the stresses: the constitutive
+    // model's short chain of dependent 2 x 2 products per particle (9 % of the hourglass beam's
+    // samples for 3 % of its instructions) then overlaps with the next particle's instead of
+    // waiting behind a pass over its pairs.
+    for_each_block(size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i != end; ++i) {
+        const Mat<D>& B = (*correction_)[i];
+        Mat<D>& F = (*deformation_gradient_)[i];
+        Mat<D> rate_of_F = Mat<D>::Zero();  // set below whenever need_rate
+        if (pair_gradients_) {
+          F = Mat<D>::Identity() + pair_gradient<D>(i, neighbours_, *pair_gradients_, displacement);
+          if (damping_ || stiffness_damping)
+            rate_of_F = pair_gradient<D>(i, neighbours_, *pair_gradients_, velocity);
+        } else if (fracture_) {
+          // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
+          // velocity: between chain events the increment equals that of the total form exactly,
+          // and when chains break F stays continuous (see fracture_chains.hpp).
+          rate_of_F = deformation_gradient_rate<D>(i, neighbours_, V, velocity, B, weight);
+          F += step * rate_of_F;
+        } else if (damping_ || stiffness_damping) {
+          deformation_gradient_and_rate<D>(i, neighbours_, V, displacement, velocity, B, weight, F,
+                                           rate_of_F);
+        } else {
+          F = solid::deformation_gradient<D>(i, neighbours_, V, displacement, B, weight);
         }
-        damping_power_[i] = (damping_ ? damping_power_[i] : 0.0) + power;
+        if (need_rate) rate_of_F_[i] = rate_of_F;
       }
-      // A mirrored clamp's particle is the stencil's boundary: rigid, no stress, no energy.
-      if (!ghosts_.empty() && is_ghost_[i]) {
-        P.setZero();
-        if (damping_ || rayleigh_) damping_power_[i] = 0.0;
+      for (std::size_t i = begin; i != end; ++i) {
+        const Mat<D>& B = (*correction_)[i];
+        const Mat<D>& F = (*deformation_gradient_)[i];
+        const Mat<D> rate_of_F = need_rate ? rate_of_F_[i] : Mat<D>::Zero();
+        Mat<D> P = model_->first_piola_stress(i, F);
+        if (damping_) {
+          const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
+          P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
+          damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
+        }
+        if (rayleigh_) {
+          // Mass term: power alpha rho0 |v|^2 per unit reference volume, with the mid-step
+          // velocity that compute_acceleration's drag -alpha v also uses.
+          double power = rayleigh_->alpha * density_ * (*velocity_)[i].squaredNorm();
+          if (stiffness_damping) {
+            const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
+            P += stiffness_proportional_first_piola<D>(F, strain_rate, rayleigh_->beta, lambda, mu);
+            power += stiffness_proportional_dissipation_rate<D>(strain_rate, rayleigh_->beta,
+                                                                lambda, mu);
+          }
+          damping_power_[i] = (damping_ ? damping_power_[i] : 0.0) + power;
+        }
+        // A mirrored clamp's particle is the stencil's boundary: rigid, no stress, no energy.
+        if (!ghosts_.empty() && is_ghost_[i]) {
+          P.setZero();
+          if (damping_ || rayleigh_) damping_power_[i] = 0.0;
+        }
+        if (pair_gradients_)
+          volume_stress_[i] = V[i] * P;
+        else
+          (*corrected_stress_)[i] = P * B;
+        (*current_density_)[i] = density_ / F.determinant();  // Eq. 11, first line
       }
-      if (pair_gradients_)
-        volume_stress_[i] = V[i] * P;
-      else
-        (*corrected_stress_)[i] = P * B;
-      (*current_density_)[i] = density_ / F.determinant();  // Eq. 11, first line
     });
   });
   if (damping_ || rayleigh_) {

@@ -228,6 +228,7 @@ class SolidBody {
   std::vector<VelocityConstraint<D>> constraints_;
   std::vector<unsigned char> constrained_;            // bit d: axis d of this particle is imposed
   std::vector<std::uint32_t> constrained_particles_;  // those with any axis imposed, ascending
+  std::vector<Mat<D>> rate_of_F_;  // dF/dt of this step, when damping needs it (compute_stress)
   // Mirrored clamp particles ("ghosts"): u_g = -sum_k weight_k u_source_k in the stencils; per
   // particle, the ghosts that image it (for the chain rule of the force), and the force the free
   // material's stresses exert on each ghost.

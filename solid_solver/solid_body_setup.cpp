@@ -77,6 +77,7 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
     damping_power_.assign(n, 0.0);
   }
   if (rayleigh_) damping_power_.assign(n, 0.0);
+  if (damping_ || rayleigh_) rate_of_F_.assign(n, Mat<D>::Zero());
   if (contact_) contact_force_ = &storage_.add_vector("contact_force", false);
   if (hourglass_) {
     hourglass_force_ = &storage_.add_vector("hourglass_force", false);
