@@ -5,9 +5,12 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include "solid_solver/correction_matrix.hpp"
 #include "solid_solver/deformation_gradient.hpp"
+#include "solid_solver/hourglass_force_sse2.hpp"
 #include "solid_solver/momentum.hpp"
 #include "solid_solver/parallel_for.hpp"
 
@@ -70,14 +73,19 @@ void SolidBody<D>::kick(double half_step) {
 
 template <int D>
 void SolidBody<D>::drift(double step) {
-  auto& x = *position_;
-  auto& s = *displacement_;
-  const auto& x0 = *reference_position_;
-  const auto& v = *velocity_;
+  for_each_particle(size(), [&](std::size_t i) { drift_particle(i, step); });
+}
+
+template <int D>
+void SolidBody<D>::kick_and_drift(double half_step, double step) {
+  auto& v = *velocity_;
+  const auto& a = *acceleration_;
   for_each_particle(size(), [&](std::size_t i) {
-    x[i] += step * v[i];
-    s[i] = x[i] - x0[i];  // Eq. 5
+    v[i] += half_step * a[i];
+    if (!constrained_[i]) drift_particle(i, step);
   });
+  apply_constraints();
+  for (auto i : constrained_particles_) drift_particle(i, step);
 }
 
 template <int D>
@@ -88,56 +96,69 @@ void SolidBody<D>::compute_stress(double step) {
   update_stencil_fields();
   const std::vector<Vec<D>>& displacement = stencil_displacement();
   const std::vector<Vec<D>>& velocity = stencil_velocity();
+  const bool need_rate = damping_ || stiffness_damping;
   with_chain_weight([&](const auto& weight) {
     const auto& V = *volume_;
-    for_each_particle(size(), [&](std::size_t i) {
-      const Mat<D>& B = (*correction_)[i];
-      Mat<D>& F = (*deformation_gradient_)[i];
-      Mat<D> rate_of_F;
-      if (pair_gradients_) {
-        F = Mat<D>::Identity() + pair_gradient<D>(i, neighbours_, *pair_gradients_, displacement);
-        if (damping_ || stiffness_damping)
-          rate_of_F = pair_gradient<D>(i, neighbours_, *pair_gradients_, velocity);
-      } else if (fracture_) {
-        // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
-        // velocity: between chain events the increment equals that of the total form exactly,
-        // and when chains break F stays continuous (see fracture_chains.hpp).
-        rate_of_F = deformation_gradient_rate<D>(i, neighbours_, V, velocity, B, weight);
-        F += step * rate_of_F;
-      } else if (damping_ || stiffness_damping) {
-        deformation_gradient_and_rate<D>(i, neighbours_, V, displacement, velocity, B, weight, F,
-                                         rate_of_F);
-      } else {
-        F = solid::deformation_gradient<D>(i, neighbours_, V, displacement, B, weight);
-      }
-      Mat<D> P = model_->first_piola_stress(i, F);
-      if (damping_) {
-        const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
-        P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
-        damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
-      }
-      if (rayleigh_) {
-        // Mass term: power alpha rho0 |v|^2 per unit reference volume, with the mid-step
-        // velocity that compute_acceleration's drag -alpha v also uses.
-        double power = rayleigh_->alpha * density_ * (*velocity_)[i].squaredNorm();
-        if (stiffness_damping) {
-          const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
-          P += stiffness_proportional_first_piola<D>(F, strain_rate, rayleigh_->beta, lambda, mu);
-          power +=
-              stiffness_proportional_dissipation_rate<D>(strain_rate, rayleigh_->beta, lambda, mu);
+    // Per chunk, F (the pair sums) of every particle first, then the stresses: the constitutive
+    // model's short chain of dependent 2 x 2 products per particle (9 % of the hourglass beam's
+    // samples for 3 % of its instructions) then overlaps with the next particle's instead of
+    // waiting behind a pass over its pairs.
+    for_each_block(size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i != end; ++i) {
+        const Mat<D>& B = (*correction_)[i];
+        Mat<D>& F = (*deformation_gradient_)[i];
+        Mat<D> rate_of_F = Mat<D>::Zero();  // set below whenever need_rate
+        if (pair_gradients_) {
+          F = Mat<D>::Identity() + pair_gradient<D>(i, neighbours_, *pair_gradients_, displacement);
+          if (damping_ || stiffness_damping)
+            rate_of_F = pair_gradient<D>(i, neighbours_, *pair_gradients_, velocity);
+        } else if (fracture_) {
+          // Rate form of Eq. 13 integrated with the mid-step velocity, which is the drift's own
+          // velocity: between chain events the increment equals that of the total form exactly,
+          // and when chains break F stays continuous (see fracture_chains.hpp).
+          rate_of_F = deformation_gradient_rate<D>(i, neighbours_, V, velocity, B, weight);
+          F += step * rate_of_F;
+        } else if (damping_ || stiffness_damping) {
+          deformation_gradient_and_rate<D>(i, neighbours_, V, displacement, velocity, B, weight, F,
+                                           rate_of_F);
+        } else {
+          F = solid::deformation_gradient<D>(i, neighbours_, V, displacement, B, weight);
         }
-        damping_power_[i] = (damping_ ? damping_power_[i] : 0.0) + power;
+        if (need_rate) rate_of_F_[i] = rate_of_F;
       }
-      // A mirrored clamp's particle is the stencil's boundary: rigid, no stress, no energy.
-      if (!ghosts_.empty() && is_ghost_[i]) {
-        P.setZero();
-        if (damping_ || rayleigh_) damping_power_[i] = 0.0;
+      for (std::size_t i = begin; i != end; ++i) {
+        const Mat<D>& B = (*correction_)[i];
+        const Mat<D>& F = (*deformation_gradient_)[i];
+        const Mat<D> rate_of_F = need_rate ? rate_of_F_[i] : Mat<D>::Zero();
+        Mat<D> P = model_->first_piola_stress(i, F);
+        if (damping_) {
+          const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
+          P += kelvin_voigt_first_piola<D>(F, strain_rate, damping_viscosity_);
+          damping_power_[i] = kelvin_voigt_dissipation_rate<D>(strain_rate, damping_viscosity_);
+        }
+        if (rayleigh_) {
+          // Mass term: power alpha rho0 |v|^2 per unit reference volume, with the mid-step
+          // velocity that compute_acceleration's drag -alpha v also uses.
+          double power = rayleigh_->alpha * density_ * (*velocity_)[i].squaredNorm();
+          if (stiffness_damping) {
+            const Mat<D> strain_rate = green_lagrange_strain_rate<D>(F, rate_of_F);
+            P += stiffness_proportional_first_piola<D>(F, strain_rate, rayleigh_->beta, lambda, mu);
+            power += stiffness_proportional_dissipation_rate<D>(strain_rate, rayleigh_->beta,
+                                                                lambda, mu);
+          }
+          damping_power_[i] = (damping_ ? damping_power_[i] : 0.0) + power;
+        }
+        // A mirrored clamp's particle is the stencil's boundary: rigid, no stress, no energy.
+        if (!ghosts_.empty() && is_ghost_[i]) {
+          P.setZero();
+          if (damping_ || rayleigh_) damping_power_[i] = 0.0;
+        }
+        if (pair_gradients_)
+          volume_stress_[i] = V[i] * P;
+        else
+          (*corrected_stress_)[i] = P * B;
+        (*current_density_)[i] = density_ / F.determinant();  // Eq. 11, first line
       }
-      if (pair_gradients_)
-        volume_stress_[i] = V[i] * P;
-      else
-        (*corrected_stress_)[i] = P * B;
-      (*current_density_)[i] = density_ / F.determinant();  // Eq. 11, first line
     });
   });
   if (damping_ || rayleigh_) {
@@ -199,7 +220,16 @@ void SolidBody<D>::compute_acceleration(double step) {
         (*acceleration_)[i].setZero();
         return;
       }
-      Vec<D> force = internal_force(i);
+      // The internal and hourglass forces share one pass over the pairs when both are pair
+      // sums of the first-order formulation (each keeps its own sum, in entry order).
+      Vec<D> hourglass = Vec<D>::Zero();
+      Vec<D> force;
+      if (hourglass_ && !pair_gradients_) {
+        force = internal_and_hourglass_force_on(i, weight, hourglass);
+      } else {
+        force = internal_force(i);
+        if (hourglass_) hourglass = hourglass_force_on(i, weight);
+      }
       // Chain rule of the image: f_j = f_j(direct) - sum_g w_gj f_g (clamp_mirror.hpp).
       if (!ghosts_.empty())
         for (std::size_t k = imaged_offsets_[i]; k < imaged_offsets_[i + 1]; ++k)
@@ -208,7 +238,7 @@ void SolidBody<D>::compute_acceleration(double step) {
       if (hourglass_) {
         // Trapezoidal work over the step, as velocity Verlet moves the particle:
         // (f_n + f_n+1) / 2 . (x_n+1 - x_n), with x_n+1 - x_n = dt v_n+1/2 (the velocity now).
-        const Vec<D> f = hourglass_force_on(i, weight);
+        const Vec<D>& f = hourglass;
         hourglass_power_[i] = 0.5 * ((*hourglass_force_)[i] + f).dot((*velocity_)[i]);
         (*hourglass_force_)[i] = f;
         a += f / (*mass_)[i];
@@ -230,17 +260,71 @@ void SolidBody<D>::compute_acceleration(double step) {
 template <int D>
 template <class Weight>
 Vec<D> SolidBody<D>::hourglass_force_on(std::size_t i, const Weight& weight) const {
-  const auto& x = stencil_position();
-  const auto& F = *deformation_gradient_;
+  // Raw pointers and a local sum: with the vectors reached through `this` and the sum in the
+  // returned object, GCC must assume the sum's stores alias the fields and reloads every data
+  // pointer (and stores the sum) once per entry. Same sums in the same order.
+  const Vec<D>* x = stencil_position().data();
+  const Mat<D>* F = deformation_gradient_->data();
+  const std::uint32_t* neighbour = neighbours_.neighbour.data();
+  const Vec<D>* separation = neighbours_.separation.data();
+  const double* scale = hourglass_scale_.data();
+  const std::size_t end = neighbours_.offsets[i + 1];
+  const Mat<D> F_i = F[i];
+  const Vec<D> x_i = x[i];
   Vec<D> force = Vec<D>::Zero();
-  for (std::size_t k = neighbours_.offsets[i]; k < neighbours_.offsets[i + 1]; ++k) {
+  for (std::size_t k = neighbours_.offsets[i]; k < end; ++k) {
     const double w = weight(k);
     if (w == 0.0) continue;
-    const std::size_t j = neighbours_.neighbour[k];
-    force += hourglass_force<D>(F[i], F[j], neighbours_.separation[k], x[j] - x[i],
-                                w * hourglass_scale_[k]);
+    const std::size_t j = neighbour[k];
+    force += hourglass_force<D>(F_i, F[j], separation[k], x[j] - x_i, w * scale[k]);
   }
   return force;
+}
+
+template <int D>
+template <class Weight>
+Vec<D> SolidBody<D>::internal_and_hourglass_force_on(std::size_t i, const Weight& weight,
+                                                     Vec<D>& hourglass) const {
+  // hourglass_force_on and internal_acceleration's loops in one (same terms, same order).
+  const Vec<D>* x = stencil_position().data();
+  const Mat<D>* F = deformation_gradient_->data();
+  const Mat<D>* corrected_stress = corrected_stress_->data();
+  const double* V = volume_->data();
+  const std::uint32_t* neighbour = neighbours_.neighbour.data();
+  const Vec<D>* separation = neighbours_.separation.data();
+  const Vec<D>* gradient = neighbours_.gradient.data();
+  const double* scale = hourglass_scale_.data();
+  const std::size_t end = neighbours_.offsets[i + 1];
+  const Mat<D> F_i = F[i];
+  const Mat<D> corrected_stress_i = corrected_stress[i];
+  const Vec<D> x_i = x[i];
+  Vec<D> sum = Vec<D>::Zero(), force = Vec<D>::Zero();
+  std::size_t k = neighbours_.offsets[i];
+#if defined(__SSE2__)
+  if constexpr (D == 2 && std::is_same_v<Weight, FullChains>) {
+    // Two pairs per step of the loop (hourglass_force_sse2.hpp); the sums stay in entry order.
+    for (; k + 1 < end; k += 2) {
+      const std::size_t a = neighbour[k], b = neighbour[k + 1];
+      sum += internal_force_term<D>(V[a], corrected_stress_i, corrected_stress[a], gradient[k]);
+      sum += internal_force_term<D>(V[b], corrected_stress_i, corrected_stress[b], gradient[k + 1]);
+      Vec<D> f_a, f_b;
+      hourglass_force_two(F_i, F[a], F[b], separation[k], separation[k + 1], x[a] - x_i, x[b] - x_i,
+                          scale + k, f_a, f_b);
+      force += f_a;
+      force += f_b;
+    }
+  }
+#endif
+  for (; k < end; ++k) {
+    const double w = weight(k);
+    if (w == 0.0) continue;
+    const std::size_t j = neighbour[k];
+    sum += internal_force_term<D>(w * V[j], corrected_stress_i, corrected_stress[j], gradient[k]);
+    force += hourglass_force<D>(F_i, F[j], separation[k], x[j] - x_i, w * scale[k]);
+  }
+  hourglass = force;
+  const double m_i = (*mass_)[i];
+  return m_i * internal_acceleration_of_sum<D>(V[i], m_i, sum);
 }
 
 template <int D>

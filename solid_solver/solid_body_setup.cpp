@@ -77,6 +77,7 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
     damping_power_.assign(n, 0.0);
   }
   if (rayleigh_) damping_power_.assign(n, 0.0);
+  if (damping_ || rayleigh_) rate_of_F_.assign(n, Mat<D>::Zero());
   if (contact_) contact_force_ = &storage_.add_vector("contact_force", false);
   if (hourglass_) {
     hourglass_force_ = &storage_.add_vector("hourglass_force", false);
@@ -103,6 +104,8 @@ SolidBody<D>::SolidBody(BodySetup<D> setup)
   constrained_.assign(n, 0);
   for (const auto& constraint : constraints_)
     for (auto p : constraint.particles) constrained_[p] |= constraint.axes;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (constrained_[i]) constrained_particles_.push_back(i);
   build_clamp_images();
 
   // Eq. 9, once, in the reference configuration.
