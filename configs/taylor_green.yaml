@@ -22,11 +22,13 @@ fluids:
       - sin(2*pi*x)*cos(2*pi*y)
     effects:
       viscosity: {dynamic_viscosity: 0.01}   # Re = rho U L / eta = 100
-      # Shifting once per advection step keeps the lattice from tearing at the four stagnation
-      # points; without it the energy decays 2-3 times too fast (see README, validation).
-      transport_velocity: {coefficient: 0.5}
+      # Shifting keeps the lattice from tearing at the four stagnation points; without it the
+      # energy decays 2-3 times too fast (see README, validation). 1.25 per reference step
+      # 0.25 h / U is 0.5 per advection step of advection_cfl 0.1 (the rate this scene was
+      # validated with, when the shift was a fixed amount per step).
+      transport_velocity: {coefficient: 1.25}
 numerics:
-  advection_cfl: 0.1       # shorter advection steps: the shifting above acts more often
+  advection_cfl: 0.1       # the step this scene was validated with
 probes:
   - name: energy
     type: kinetic_energy

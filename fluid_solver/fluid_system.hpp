@@ -35,6 +35,7 @@ class FluidSystem {
 
   const sph::Kernel<D>& kernel() const { return kernel_; }
   double particle_spacing() const { return dx_; }
+  double reference_speed() const { return reference_speed_; }  // U_ref of the advection step
   const sph::PeriodicBox<D>& periodic_box() const { return box_; }
   const LowDissipationRiemannSolver& riemann() const { return riemann_; }
   double reference_number_density() const { return lattice_number_density_; }  // sigma_0
