@@ -273,6 +273,19 @@ void FluidSystem<D>::density_relaxation(double dt) {
   // well-balanced finite-volume schemes (Audusse et al. 2004, SIAM J. Sci. Comput. 25).
   const bool reconstruct = hydrostatic_reconstruction && gravity.squaredNorm() > 0.0;
   const double hydrostatic_velocity = 0.5 / riemann_.sound_speed();
+  // With the density re-initialised by summation at each advection step, the wall pairs' term is
+  // halved, to the time derivative of the summation's wall term rho_i sum_a V_a W_ia (the wall
+  // particle's own velocity as the dummy's, U* = (v_i + v_a) . e / 2), so that the continuity
+  // equation integrates between two summations what the next one will count. The mirrored
+  // velocity's term is twice that: as soon as a particle moves along a wall normal, the summation
+  // then reset half of the compression (or expansion) the continuity equation had built next to
+  // the wall, once per advection step, which made the solution depend on that step. Measured,
+  // one change each: configs/channel_cylinder.yaml at D/dx = 10, c_D over [4, 12] s 6.51 (SE
+  // 0.05) -> 5.94 (SE 0.07); configs/hydrostatic.yaml at dx = 1 cm, floor pressure against rho g
+  // H -1.56 % -> -0.45 % at the default advection step, -0.75 % -> -0.14 % at a quarter of it.
+  // Without re-initialisation the continuity equation is the density's only account, and the
+  // mirrored velocity's full term stays (the wall's no-penetration stiffness).
+  const double wall_rate_factor = density_reinitialisation ? 0.5 : 1.0;
 
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
@@ -303,15 +316,17 @@ void FluidSystem<D>::density_relaxation(double dt) {
       rate += f.volume[j] * (u_star - u_i) * fluid_pairs_.kernel_derivative[p];
     }
     // Boundaries: with the mirrored dummy velocity (Eq. 19) the interface velocity is the
-    // boundary's own, U* = v_a . e.
+    // boundary's own, U* = v_a . e, and the pair's term V_a (v_a - v_i) . e dW/dr.
     for (std::size_t b = 0; b < boundaries_.size(); ++b) {
       const BoundaryBody<D>& wall = *boundaries_[b];
       const auto& list = boundary_pairs_[b];
+      double wall_rate = 0.0;
       for (auto p = list.begin(i); p < list.end(i); ++p) {
         const std::uint32_t a = list.index[p];
-        rate += wall.volume[a] * (wall.velocity[a] - v_i).dot(list.direction[p]) *
-                list.kernel_derivative[p];
+        wall_rate += wall.volume[a] * (wall.velocity[a] - v_i).dot(list.direction[p]) *
+                     list.kernel_derivative[p];
       }
+      rate += wall_rate_factor * wall_rate;
     }
     f.density_rate[i] = 2.0 * rho_i * rate;
   });

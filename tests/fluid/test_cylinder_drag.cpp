@@ -29,6 +29,29 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 // 25 s of CPU on one core). Tolerances are the issue's: c_D within 5 % of 5.58; c_L of the
 // benchmark's sign and order (positive, between a tenth and ten times 0.0106).
 //
+// The advection step's share (cylinder_bench.py --dx 0.01 --end 12 --average 4
+// --probe-interval 0.013, 0.0065 at half the step; means over [4, 12] s, the SE of the two 4 s
+// windows' means combined; one change each from the row it names):
+//   before: c_D 6.51 (SE 0.05), dp 0.126, L_a 0.075; half the step with the shift's coefficient
+//     halved too (the same shift per unit time) 6.36 (SE 0.06), where the fixed shift per step
+//     had given 5.84 ([4, 8] s): the shifting's rate, which grew as 1/dt, made most of the step's
+//     share. The first-order corrections of the shifted particles' state did not remove it
+//     ([4, 8] s, default / half step): velocity v += (dr . grad) v 6.26 / 5.87, density
+//     rho += dr . grad rho 6.58 / 5.70. Now the shift is in proportion to the step
+//     (fluid_solver/effect_transport_velocity.cpp);
+//   the continuity equation's wall term halved to the time derivative of the summation's
+//     (fluid_solver/fluid_system.cpp, density_relaxation): c_D 5.98 (SE 0.04; viscous 1.58,
+//     wall dissipation 0.78), c_L -0.04 (SD 0.8), dp 0.098 Pa, L_a 0.075 m, density 0.941-1.030,
+//     29 s of CPU to 12 s; at half the step 6.09 (SE 0.04), dp 0.111, L_a 0.074: the step's share
+//     down from -0.67 to +0.11. The scene as it is now: +7.2 %.
+//   without the continuity equation's Riemann dissipation (fluid pairs): aborted at t = 0.61 s
+//     (density 1.52) at the scene's step, 6.44 (SE 0.05) at half of it (against 6.09);
+//   c = 10 (max_speed 1.0, the shift's coefficient 0.25 for the same rate, which scales with
+//     U_ref) at the step of c = 5's half step: 5.67 (SE 0.10; SD 1.3), dp 0.092, against 6.09 at
+//     c = 5: the sound speed's share is smaller than before (5.89 -> 4.83 at c = 5 -> 10), not
+//     gone, and not isolated.
+// The runs below were made before these two changes.
+//
 // Measured (bench/fluid/cylinder_bench.py --dx 0.01 --end 6, means over [4, 6] s; the benchmark's
 // pressure difference dp = p(0.15, 0.2) - p(0.25, 0.2) = 0.1174 Pa and recirculation length
 // L_a = 0.0847 m from the point_pressure and recirculation_length probes):
