@@ -281,8 +281,12 @@ void FluidSystem<D>::density_relaxation(double dt) {
   // then reset half of the compression (or expansion) the continuity equation had built next to
   // the wall, once per advection step, which made the solution depend on that step. Measured,
   // one change each: configs/channel_cylinder.yaml at D/dx = 10, c_D over [4, 12] s 6.51 (SE
-  // 0.05) -> 5.94 (SE 0.07); configs/hydrostatic.yaml at dx = 1 cm, floor pressure against rho g
-  // H -1.56 % -> -0.45 % at the default advection step, -0.75 % -> -0.14 % at a quarter of it.
+  // 0.05) -> 5.94 (SE 0.07) at the default step, 6.36 (SE 0.06) -> 6.09 (SE 0.04) at half of it
+  // with the shifting's rate kept (tests/fluid/test_cylinder_drag.cpp); configs/hydrostatic.yaml at
+  // dx = 1 cm, floor pressure against rho g H (mean over 1-2 s) at advection steps of 1, 1/2 and
+  // 1/4 of the default: -1.56, -0.84, -0.75 % -> -0.49, -0.64, -0.79 %; at acoustic_cfl 0.55
+  // (steps 1 and 1/4): -1.01, +0.07 % -> -0.92, -1.09 %, i.e. the step's share is gone to within
+  // what this measure moves (0.4 %) when only the acoustic step changes.
   // Without re-initialisation the continuity equation is the density's only account, and the
   // mirrored velocity's full term stays (the wall's no-penetration stiffness).
   const double wall_rate_factor = density_reinitialisation ? 0.5 : 1.0;
