@@ -44,7 +44,10 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //     differs in round-off only, the runs' spread at a fixed scene) (SE 0.04; viscous 1.58,
 //     wall dissipation 0.78), c_L -0.04 (SD 0.8), dp 0.098 Pa, L_a 0.075 m, density 0.941-1.030,
 //     29 s of CPU to 12 s; at half the step 6.09 (SE 0.04), dp 0.111, L_a 0.074: the step's share
-//     down from -0.67 to +0.11. The scene as it is now: +7.2 %.
+//     down from -0.67 to +0.11. The scene as it is now: +7.2 %. D/dx = 20 (--dx 0.005
+//     --probe-interval 0.0065, 39,044 fluid particles, 258 s of CPU to 12 s): c_D 5.78 (SE 0.06,
+//     +3.5 %; viscous 1.74, wall dissipation 0.31), c_L -0.02 (SD 0.4), dp 0.115 Pa (-2 %),
+//     L_a 0.082 m (-3 %), density 0.953-1.028; before the two changes 5.94 ([4, 8] s, below).
 //   without the continuity equation's Riemann dissipation (fluid pairs): aborted at t = 0.61 s
 //     (density 1.52) at the scene's step, 6.44 (SE 0.05) at half of it (against 6.09);
 //   c = 10 (max_speed 1.0, the shift's coefficient 0.25 for the same rate, which scales with
