@@ -12,6 +12,8 @@
 // well, i.e. the same rate (tests/fluid/test_cylinder_drag.cpp). The step-proportional
 // displacement is the form of Lind et al. (2012, J. Comput. Phys. 231) and of delta+-SPH (Sun et
 // al. 2017, Comput. Phys. Commun. 215): dr = -D grad C with D proportional to U dt.
+// The shift per step, coefficient dt / dt_ref, is an explicit diffusion step and has a stability
+// limit: 1.0 per step aborted the cylinder channel at t = 0.40 s (density 1.61), 0.5 runs.
 // In a fluid with a free surface
 // (the free_surface effect), particles whose kernel sum is below 95 % of a full lattice's sit
 // near the surface and are left alone (shifting them would push them out of the fluid). A
