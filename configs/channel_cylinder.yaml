@@ -33,6 +33,8 @@ fluids:
     wall_tension: true
     effects:
       viscosity: {dynamic_viscosity: 0.001}
+      # 0.5 per reference step 0.25 h / U_ref, the scene's advection step; the shift is in
+      # proportion to the step (c_D 6.24 at 0.25; tests/fluid/test_cylinder_drag.cpp).
       transport_velocity: {coefficient: 0.5}
 inlets:
   - name: inflow
@@ -59,6 +61,12 @@ walls:
     shape: {box: {lower: [-0.1, 0.41], upper: [2.3, 0.45]}}
   - name: cylinder
     shape: {polygon: [[0.25000, 0.20000], [0.24957, 0.20653], [0.24830, 0.21294], [0.24619, 0.21913], [0.24330, 0.22500], [0.23967, 0.23044], [0.23536, 0.23536], [0.23044, 0.23967], [0.22500, 0.24330], [0.21913, 0.24619], [0.21294, 0.24830], [0.20653, 0.24957], [0.20000, 0.25000], [0.19347, 0.24957], [0.18706, 0.24830], [0.18087, 0.24619], [0.17500, 0.24330], [0.16956, 0.23967], [0.16464, 0.23536], [0.16033, 0.23044], [0.15670, 0.22500], [0.15381, 0.21913], [0.15170, 0.21294], [0.15043, 0.20653], [0.15000, 0.20000], [0.15043, 0.19347], [0.15170, 0.18706], [0.15381, 0.18087], [0.15670, 0.17500], [0.16033, 0.16956], [0.16464, 0.16464], [0.16956, 0.16033], [0.17500, 0.15670], [0.18087, 0.15381], [0.18706, 0.15170], [0.19347, 0.15043], [0.20000, 0.15000], [0.20653, 0.15043], [0.21294, 0.15170], [0.21913, 0.15381], [0.22500, 0.15670], [0.23044, 0.16033], [0.23536, 0.16464], [0.23967, 0.16956], [0.24330, 0.17500], [0.24619, 0.18087], [0.24830, 0.18706], [0.24957, 0.19347]]}
+numerics:
+  # The continuity equation's wall term as the time derivative of the density summation's:
+  # c_D 6.51 -> 5.98 and its dependence on the advection step -0.67 -> +0.11 (halving it;
+  # fluid_solver/fluid_system.cpp, density_relaxation). Not the default: it weakens walls in
+  # impacts, which this steady channel has none of.
+  summation_wall_rate: true
 probes:
   - name: cylinder_force
     type: force_coefficients

@@ -219,6 +219,7 @@ FluidCase<D> build_fluid_case(const sph::SceneDocument& document) {
     c.system->density_reinitialisation = numerics->get_or<bool>("density_reinitialisation", true);
     c.system->hydrostatic_reconstruction =
         numerics->get_or<bool>("hydrostatic_reconstruction", true);
+    c.system->summation_wall_rate = numerics->get_or<bool>("summation_wall_rate", false);
     c.system->acoustic_cfl = numerics->get_in_range_or("acoustic_cfl", 0.01, 1.0, 0.6);
     c.system->advection_cfl = numerics->get_in_range_or("advection_cfl", 0.001, 1.0, 0.25);
   }

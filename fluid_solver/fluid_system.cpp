@@ -273,23 +273,30 @@ void FluidSystem<D>::density_relaxation(double dt) {
   // well-balanced finite-volume schemes (Audusse et al. 2004, SIAM J. Sci. Comput. 25).
   const bool reconstruct = hydrostatic_reconstruction && gravity.squaredNorm() > 0.0;
   const double hydrostatic_velocity = 0.5 / riemann_.sound_speed();
-  // With the density re-initialised by summation at each advection step, the wall pairs' term is
-  // halved, to the time derivative of the summation's wall term rho_i sum_a V_a W_ia (the wall
-  // particle's own velocity as the dummy's, U* = (v_i + v_a) . e / 2), so that the continuity
-  // equation integrates between two summations what the next one will count. The mirrored
-  // velocity's term is twice that: as soon as a particle moves along a wall normal, the summation
-  // then reset half of the compression (or expansion) the continuity equation had built next to
-  // the wall, once per advection step, which made the solution depend on that step. Measured,
-  // one change each: configs/channel_cylinder.yaml at D/dx = 10, c_D over [4, 12] s 6.51 (SE
-  // 0.05) -> 5.94 (SE 0.07) at the default step, 6.36 (SE 0.06) -> 6.09 (SE 0.04) at half of it
-  // with the shifting's rate kept (tests/fluid/test_cylinder_drag.cpp); configs/hydrostatic.yaml at
-  // dx = 1 cm, floor pressure against rho g H (mean over 1-2 s) at advection steps of 1, 1/2 and
-  // 1/4 of the default: -1.56, -0.84, -0.75 % -> -0.49, -0.64, -0.79 %; at acoustic_cfl 0.55
-  // (steps 1 and 1/4): -1.01, +0.07 % -> -0.92, -1.09 %, i.e. the step's share is gone to within
-  // what this measure moves (0.4 %) when only the acoustic step changes.
+  // numerics.summation_wall_rate (off by default): with the density re-initialised by summation
+  // at each advection step, the wall pairs' term halved, to the time derivative of the
+  // summation's wall term rho_i sum_a V_a W_ia (the wall particle's own velocity as the dummy's,
+  // U* = (v_i + v_a) . e / 2), so that the continuity equation integrates between two summations
+  // what the next one will count. The mirrored velocity's term is twice that: as soon as a
+  // particle moves along a wall normal, the summation resets half of the compression (or
+  // expansion) the continuity equation built next to the wall, once per advection step, which
+  // makes the solution depend on that step. Measured, one change each:
+  // configs/channel_cylinder.yaml at D/dx = 10, c_D over [4, 12] s 6.51 (SE 0.05) -> 5.94 (SE
+  // 0.07) at the default step, 6.36 (SE 0.06) -> 6.09 (SE 0.04) at half of it with the
+  // shifting's rate kept (tests/fluid/test_cylinder_drag.cpp); configs/hydrostatic.yaml at dx =
+  // 1 cm, floor pressure against rho g H (mean over 1-2 s) at advection steps of 1, 1/2 and 1/4
+  // of the default: -1.56, -0.84, -0.75 % -> -0.49, -0.64, -0.79 % (-0.45 and -0.14 at steps 1
+  // and 1/4 from a build that differs in round-off only); at acoustic_cfl 0.55 (steps
+  // 1 and 1/4): -1.01, +0.07 % -> -0.92, -1.09 %, i.e. the step's share gone to within this
+  // measure's spread (0.4 % when only the acoustic step changes, 0.65 % between round-off
+  // variants). Not the default: in impacts the
+  // mirrored term is the wall's stiffness, and without it tests/stability's water column striking
+  // a wall at 20 m/s lost a particle through the wall (t = 0.019 s), the light flap with explicit
+  // coupling and the stiff aluminium baffle failed too; with the halving blended back to the full
+  // term by the Riemann limiter of the jump 2 (v_i - v_a) . e, the same three failed.
   // Without re-initialisation the continuity equation is the density's only account, and the
-  // mirrored velocity's full term stays (the wall's no-penetration stiffness).
-  const double wall_rate_factor = density_reinitialisation ? 0.5 : 1.0;
+  // mirrored velocity's full term stays.
+  const double wall_rate_factor = density_reinitialisation && summation_wall_rate ? 0.5 : 1.0;
 
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
@@ -324,13 +331,11 @@ void FluidSystem<D>::density_relaxation(double dt) {
     for (std::size_t b = 0; b < boundaries_.size(); ++b) {
       const BoundaryBody<D>& wall = *boundaries_[b];
       const auto& list = boundary_pairs_[b];
-      double wall_rate = 0.0;
       for (auto p = list.begin(i); p < list.end(i); ++p) {
         const std::uint32_t a = list.index[p];
-        wall_rate += wall.volume[a] * (wall.velocity[a] - v_i).dot(list.direction[p]) *
-                     list.kernel_derivative[p];
+        rate += wall_rate_factor * wall.volume[a] *
+                (wall.velocity[a] - v_i).dot(list.direction[p]) * list.kernel_derivative[p];
       }
-      rate += wall_rate_factor * wall_rate;
     }
     f.density_rate[i] = 2.0 * rho_i * rate;
   });

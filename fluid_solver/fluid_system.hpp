@@ -128,6 +128,9 @@ class FluidSystem {
   // Remove the hydrostatic part rho_bar g . r_ij of the pressure jump in the continuity
   // equation's Riemann dissipation (well-balanced reconstruction).
   bool hydrostatic_reconstruction = true;
+  // With re-initialisation: the continuity equation's wall term as the time derivative of the
+  // summation's (half the mirrored velocity's); off by default, as it weakens walls in impacts.
+  bool summation_wall_rate = false;
 
  private:
   void sort_fluid_by_cell();

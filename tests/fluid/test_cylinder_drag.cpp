@@ -40,8 +40,9 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //     rho += dr . grad rho 6.58 / 5.70. Now the shift is in proportion to the step
 //     (fluid_solver/effect_transport_velocity.cpp);
 //   the continuity equation's wall term halved to the time derivative of the summation's
-//     (fluid_solver/fluid_system.cpp, density_relaxation): c_D 5.98 (5.94 from a build that
-//     differs in round-off only, the runs' spread at a fixed scene) (SE 0.04; viscous 1.58,
+//     (numerics.summation_wall_rate, which the scene sets; off by default as it weakens walls in
+//     impacts: fluid_solver/fluid_system.cpp, density_relaxation): c_D 5.98 (5.94 from a build
+//     that differs in round-off only, the runs' spread at a fixed scene) (SE 0.04; viscous 1.58,
 //     wall dissipation 0.78), c_L -0.04 (SD 0.8), dp 0.098 Pa, L_a 0.075 m, density 0.941-1.030,
 //     29 s of CPU to 12 s; at half the step 6.09 (SE 0.04), dp 0.111, L_a 0.074: the step's share
 //     down from -0.67 to +0.11. The scene as it is now: +7.2 %. D/dx = 20 (--dx 0.005
