@@ -45,10 +45,11 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //     that differs in round-off only, the runs' spread at a fixed scene) (SE 0.04; viscous 1.58,
 //     wall dissipation 0.78), c_L -0.04 (SD 0.8), dp 0.098 Pa, L_a 0.075 m, density 0.941-1.030,
 //     29 s of CPU to 12 s; at half the step 6.09 (SE 0.04), dp 0.111, L_a 0.074: the step's share
-//     down from -0.67 to +0.11. The scene as it is now: +7.2 %. D/dx = 20 (--dx 0.005
-//     --probe-interval 0.0065, 39,044 fluid particles, 258 s of CPU to 12 s): c_D 5.78 (SE 0.06,
-//     +3.5 %; viscous 1.74, wall dissipation 0.31), c_L -0.02 (SD 0.4), dp 0.115 Pa (-2 %),
-//     L_a 0.082 m (-3 %), density 0.953-1.028; before the two changes 5.94 ([4, 8] s, below).
+//     down from -0.67 to +0.11. The scene as it is now (this build's round-off): c_D 5.94
+//     (SE 0.07, +6.4 %). D/dx = 20 (--dx 0.005 --probe-interval 0.0065, 39,044 fluid
+//     particles, 258 s of CPU to 12 s): c_D 5.78 (SE 0.06, +3.5 %; viscous 1.74, wall
+//     dissipation 0.31), c_L -0.02 (SD 0.4), dp 0.115 Pa (-2 %), L_a 0.082 m (-3 %), density
+//     0.953-1.028; before the two changes 5.94 ([4, 8] s, below).
 //   the shift's coefficient 0.25 instead of 0.5: c_D 6.24 (SE 0.04), dp 0.104 (7.01 against 6.49
 //     before the changes, [4, 6] s); 1.0: aborted at t = 0.40 s (density 1.61);
 //   without the continuity equation's Riemann dissipation (fluid pairs): aborted at t = 0.61 s
@@ -133,7 +134,7 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //   = 6.10 Hz and above, so the lift's power below 6.1 Hz is not a transverse mode. Viscosity damps
 //   that mode at about (2/3) nu (pi / H)^2 = 0.04 /s, and the limiter leaves expansions without
 //   Riemann dissipation: nothing in the scheme damps the channel's modes within the run.
-// Not within 5 % at the test's spacing (now +7.2 % at D/dx = 10, +3.5 % at 20, from +16 % and
+// Not within 5 % at the test's spacing (now +6.4 % at D/dx = 10, +3.5 % at 20, from +16 % and
 // +6.5 % before the two changes above), and c_L's sign is noise: kept as the target.
 //
 // How it got here from c_D 7.50 (+34 %; dp 0.178 Pa, +52 %; L_a 0.033 m, -61 %): controlled
