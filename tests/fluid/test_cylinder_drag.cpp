@@ -134,6 +134,10 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //   = 6.10 Hz and above, so the lift's power below 6.1 Hz is not a transverse mode. Viscosity damps
 //   that mode at about (2/3) nu (pi / H)^2 = 0.04 /s, and the limiter leaves expansions without
 //   Riemann dissipation: nothing in the scheme damps the channel's modes within the run.
+// The test itself (the scene's 0.05 s probes, means over [4, 6] s) now reads c_D 5.78 (+3.7 %)
+// and c_L +0.017, and would pass; not enabled, because c_L's sign is noise (SE 0.06 over 4 s at
+// every second step, means -0.002 and -0.08 over [4, 8] and [8, 12] s) and the [4, 12] s mean of
+// c_D at every second step is +6.4 % (SE 0.07): a pass on the window's luck.
 // Not within 5 % at the test's spacing (now +6.4 % at D/dx = 10, +3.5 % at 20, from +16 % and
 // +6.5 % before the two changes above), and c_L's sign is noise: kept as the target.
 //
