@@ -139,8 +139,46 @@ void FluidSystem<D>::update_configuration() {
   }
 }
 
+// The Shepard filter as re-initialisation (the filter of SPHysics, Gomez-Gesteira et al. 2012,
+// Comput. Geosci. 48; a zeroth-order form of Colagrossi & Landrini's 2003 MLS re-initialisation).
+// Why not the summation: rho_0 sum_j V0_j W_ij / sigma_0 reads the particles' disorder as density,
+// and c^2 turns a kernel sum off by 0.06 % into kPa of pressure. A 1.2 m column at rest (dx 10 mm,
+// c = 68.6 m/s) took pressure jumps of 1-3 kPa RMS at each re-initialisation against a floor
+// pressure of 11.8 kPa, and rang at 12-19 % of it; more often (shorter advection steps) rang more.
+// The filter averages the continuity equation's own density, so a uniform density stays uniform
+// however the particles sit, and it needs no free-surface clamp against the kernel's deficit:
+// the normalisation removes it. The same column rang at 0.7-2.9 %.
+template <int D>
+void FluidSystem<D>::shepard_density_filter() {
+  FluidBody<D>& f = *fluid_;
+  const double self = kernel_.value(0.0);
+  filtered_density_.resize(f.size());
+  parallel_particles(f.size(), [&](std::size_t i) {
+    double mass = f.mass[i] * self;
+    double volume = f.mass[i] / f.density[i] * self;
+    for (auto p = fluid_pairs_.begin(i); p < fluid_pairs_.end(i); ++p) {
+      const std::uint32_t j = fluid_pairs_.index[p];
+      const double w = kernel_.value(fluid_pairs_.distance[p]);
+      mass += f.mass[j] * w;
+      volume += f.mass[j] / f.density[j] * w;
+    }
+    filtered_density_[i] = mass / volume;
+  });
+  // Written after every particle has read its neighbours' densities.
+  const double rho0 = f.eos.reference_density;
+  parallel_particles(f.size(), [&](std::size_t i) {
+    f.density[i] =
+        free_surface_density ? std::max(filtered_density_[i], rho0) : filtered_density_[i];
+    f.volume[i] = f.mass[i] / f.density[i];
+  });
+}
+
 template <int D>
 void FluidSystem<D>::density_summation() {
+  if (density_reinitialisation == DensityReinitialisation::shepard) {
+    shepard_density_filter();
+    return;
+  }
   FluidBody<D>& f = *fluid_;
   const double rho0 = f.eos.reference_density;
   const double self = kernel_.value(0.0);
@@ -156,7 +194,7 @@ void FluidSystem<D>::density_summation() {
       for (auto p = list.begin(i); p < list.end(i); ++p)
         sigma += volume[list.index[p]] * kernel_.value(list.distance[p]);
     }
-    if (density_reinitialisation) {
+    if (density_reinitialisation == DensityReinitialisation::summation) {
       double rho = rho0 * sigma * inv_sigma0;
       if (free_surface_density) rho = std::max(rho, rho0);
       f.density[i] = rho;
@@ -273,30 +311,34 @@ void FluidSystem<D>::density_relaxation(double dt) {
   // well-balanced finite-volume schemes (Audusse et al. 2004, SIAM J. Sci. Comput. 25).
   const bool reconstruct = hydrostatic_reconstruction && gravity.squaredNorm() > 0.0;
   const double hydrostatic_velocity = 0.5 / riemann_.sound_speed();
-  // numerics.summation_wall_rate (off by default): with the density re-initialised by summation
-  // at each advection step, the wall pairs' term halved, to the time derivative of the
-  // summation's wall term rho_i sum_a V_a W_ia (the wall particle's own velocity as the dummy's,
-  // U* = (v_i + v_a) . e / 2), so that the continuity equation integrates between two summations
-  // what the next one will count. The mirrored velocity's term is twice that: as soon as a
-  // particle moves along a wall normal, the summation resets half of the compression (or
-  // expansion) the continuity equation built next to the wall, once per advection step, which
-  // makes the solution depend on that step. Measured, one change each:
-  // configs/channel_cylinder.yaml at D/dx = 10, c_D over [4, 12] s 6.51 (SE 0.05) -> 5.94 (SE
-  // 0.07) at the default step, 6.36 (SE 0.06) -> 6.09 (SE 0.04) at half of it with the
-  // shifting's rate kept (tests/fluid/test_cylinder_drag.cpp); configs/hydrostatic.yaml at dx =
-  // 1 cm, floor pressure against rho g H (mean over 1-2 s) at advection steps of 1, 1/2 and 1/4
-  // of the default: -1.56, -0.84, -0.75 % -> -0.49, -0.64, -0.79 % (-0.45 and -0.14 at steps 1
-  // and 1/4 from a build that differs in round-off only); at acoustic_cfl 0.55 (steps
-  // 1 and 1/4): -1.01, +0.07 % -> -0.92, -1.09 %, i.e. the step's share gone to within this
-  // measure's spread (0.4 % when only the acoustic step changes, 0.65 % between round-off
-  // variants). Not the default: in impacts the
-  // mirrored term is the wall's stiffness, and without it tests/stability's water column striking
-  // a wall at 20 m/s lost a particle through the wall (t = 0.019 s), the light flap with explicit
-  // coupling and the stiff aluminium baffle failed too; with the halving blended back to the full
-  // term by the Riemann limiter of the jump 2 (v_i - v_a) . e, the same three failed.
-  // Without re-initialisation the continuity equation is the density's only account, and the
-  // mirrored velocity's full term stays.
-  const double wall_rate_factor = density_reinitialisation && summation_wall_rate ? 0.5 : 1.0;
+  // numerics.summation_wall_rate (off by default): with the density re-initialised by summation at
+  // each advection step, the wall pairs' term halved, to the time derivative of the summation's
+  // wall term rho_i sum_a V_a W_ia (the wall particle's own velocity as the dummy's, U* = (v_i +
+  // v_a) . e / 2), so that the continuity equation integrates between two summations what the next
+  // one will count. The mirrored velocity's term is twice that: as soon as a particle moves along a
+  // wall normal, the summation resets half of the compression (or expansion) the continuity
+  // equation built next to the wall, once per advection step, which makes the solution depend on
+  // that step. Measured, one change each: configs/channel_cylinder.yaml at D/dx = 10, c_D over [4,
+  // 12] s 6.51 (SE 0.05) -> 5.94 (SE 0.07) at the default step, 6.36 (SE 0.06) -> 6.09 (SE 0.04) at
+  // half of it with the shifting's rate kept (tests/fluid/test_cylinder_drag.cpp);
+  // configs/hydrostatic.yaml at dx = 1 cm (with numerics.hydrostatic_reconstruction on, then the
+  // default), floor pressure against rho g H (mean over 1-2 s) at advection steps of 1, 1/2 and 1/4
+  // of the default: -1.56, -0.84, -0.75 % -> -0.49, -0.64, -0.79 % (-0.45 and -0.14 at steps 1 and
+  // 1/4 from a build that differs in round-off only); at acoustic_cfl 0.55 (steps 1 and 1/4):
+  // -1.01, +0.07 % -> -0.92, -1.09 %, i.e. the step's share gone to within this measure's spread
+  // (0.4 % when only the acoustic step changes, 0.65 % between round-off variants). Without the
+  // hydrostatic reconstruction (off by default now), steps 1 and 1/4: -3.47, -0.69 % -> -3.04,
+  // -0.33 %: there the reconstruction's share of the step dependence is the larger one. Not the
+  // default: in impacts the mirrored term is the wall's stiffness, and without it tests/stability's
+  // water column striking a wall at 20 m/s lost a particle through the wall (t = 0.019 s), the
+  // light flap with explicit coupling and the stiff aluminium baffle failed too; with the halving
+  // blended back to the full term by the Riemann limiter of the jump 2 (v_i - v_a) . e, the same
+  // three failed.
+  // Without re-initialisation by summation (none, or the Shepard filter, which averages the
+  // continuity equation's own density) the mirrored velocity's full term stays.
+  const double wall_rate_factor =
+      density_reinitialisation == DensityReinitialisation::summation && summation_wall_rate ? 0.5
+                                                                                            : 1.0;
 
   parallel_particles(f.size(), [&](std::size_t i) {
     const double rho_i = f.density[i];
