@@ -43,6 +43,7 @@ class FluidSystem {
 
   const sph::Kernel<D>& kernel() const { return kernel_; }
   double particle_spacing() const { return dx_; }
+  double reference_speed() const { return reference_speed_; }  // U_ref of the advection step
   const sph::PeriodicBox<D>& periodic_box() const { return box_; }
   const LowDissipationRiemannSolver& riemann() const { return riemann_; }
   double reference_number_density() const { return lattice_number_density_; }  // sigma_0
@@ -139,6 +140,10 @@ class FluidSystem {
   // but the drift it removes also damped the free surface, whose noise the re-initialisation at
   // each advection step then pumps (README, "Hydrostatic reconstruction").
   bool hydrostatic_reconstruction = false;
+  // With re-initialisation by summation: the continuity equation's wall term as the time
+  // derivative of the summation's (half the mirrored velocity's); off by default, as it weakens
+  // walls in impacts.
+  bool summation_wall_rate = false;
 
  private:
   void sort_fluid_by_cell();

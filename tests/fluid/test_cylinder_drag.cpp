@@ -29,6 +29,37 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 // 25 s of CPU on one core). Tolerances are the issue's: c_D within 5 % of 5.58; c_L of the
 // benchmark's sign and order (positive, between a tenth and ten times 0.0106).
 //
+// The advection step's share (cylinder_bench.py --dx 0.01 --end 12 --average 4
+// --probe-interval 0.013, 0.0065 at half the step; means over [4, 12] s, the SE of the two 4 s
+// windows' means combined; one change each from the row it names):
+//   before: c_D 6.51 (SE 0.05), dp 0.126, L_a 0.075; half the step with the shift's coefficient
+//     halved too (the same shift per unit time) 6.36 (SE 0.06), where the fixed shift per step
+//     had given 5.84 ([4, 8] s): the shifting's rate, which grew as 1/dt, made most of the step's
+//     share. The first-order corrections of the shifted particles' state did not remove it
+//     ([4, 8] s, default / half step): velocity v += (dr . grad) v 6.26 / 5.87, density
+//     rho += dr . grad rho 6.58 / 5.70. Now the shift is in proportion to the step
+//     (fluid_solver/effect_transport_velocity.cpp);
+//   the continuity equation's wall term halved to the time derivative of the summation's
+//     (numerics.summation_wall_rate, which the scene sets; off by default as it weakens walls in
+//     impacts: fluid_solver/fluid_system.cpp, density_relaxation): c_D 5.98 (5.94 from a build
+//     that differs in round-off only, the runs' spread at a fixed scene) (SE 0.04; viscous 1.58,
+//     wall dissipation 0.78), c_L -0.04 (SD 0.8), dp 0.098 Pa, L_a 0.075 m, density 0.941-1.030,
+//     29 s of CPU to 12 s; at half the step 6.09 (SE 0.04), dp 0.111, L_a 0.074: the step's share
+//     down from -0.67 to +0.11. The scene as it is now (this build's round-off): c_D 5.94
+//     (SE 0.07, +6.4 %). D/dx = 20 (--dx 0.005 --probe-interval 0.0065, 39,044 fluid
+//     particles, 258 s of CPU to 12 s): c_D 5.78 (SE 0.06, +3.5 %; viscous 1.74, wall
+//     dissipation 0.31), c_L -0.02 (SD 0.4), dp 0.115 Pa (-2 %), L_a 0.082 m (-3 %), density
+//     0.953-1.028; before the two changes 5.94 ([4, 8] s, below).
+//   the shift's coefficient 0.25 instead of 0.5: c_D 6.24 (SE 0.04), dp 0.104 (7.01 against 6.49
+//     before the changes, [4, 6] s); 1.0: aborted at t = 0.40 s (density 1.61);
+//   without the continuity equation's Riemann dissipation (fluid pairs): aborted at t = 0.61 s
+//     (density 1.52) at the scene's step, 6.44 (SE 0.05) at half of it (against 6.09);
+//   c = 10 (max_speed 1.0, the shift's coefficient 0.25 for the same rate, which scales with
+//     U_ref) at the step of c = 5's half step: 5.67 (SE 0.10; SD 1.3), dp 0.092, against 6.09 at
+//     c = 5: the sound speed's share is smaller than before (5.89 -> 4.83 at c = 5 -> 10), not
+//     gone, and not isolated.
+// The runs below were made before these two changes.
+//
 // Measured (bench/fluid/cylinder_bench.py --dx 0.01 --end 6, means over [4, 6] s; the benchmark's
 // pressure difference dp = p(0.15, 0.2) - p(0.25, 0.2) = 0.1174 Pa and recirculation length
 // L_a = 0.0847 m from the point_pressure and recirculation_length probes):
@@ -103,8 +134,12 @@ Coefficients mean_coefficients(const std::filesystem::path& out, double t0) {
 //   = 6.10 Hz and above, so the lift's power below 6.1 Hz is not a transverse mode. Viscosity damps
 //   that mode at about (2/3) nu (pi / H)^2 = 0.04 /s, and the limiter leaves expansions without
 //   Riemann dissipation: nothing in the scheme damps the channel's modes within the run.
-// Not within 5 % at any affordable spacing (+16 % at D/dx = 10, +6.5 % at 20 with aligned
-// probes; the 0.05 s probes gave +4.3 % at 20), and c_L's sign is noise: kept as the target.
+// The test itself (the scene's 0.05 s probes, means over [4, 6] s) now reads c_D 5.78 (+3.7 %)
+// and c_L +0.017, and would pass; not enabled, because c_L's sign is noise (SE 0.06 over 4 s at
+// every second step, means -0.002 and -0.08 over [4, 8] and [8, 12] s) and the [4, 12] s mean of
+// c_D at every second step is +6.4 % (SE 0.07): a pass on the window's luck.
+// Not within 5 % at the test's spacing (now +6.4 % at D/dx = 10, +3.5 % at 20, from +16 % and
+// +6.5 % before the two changes above), and c_L's sign is noise: kept as the target.
 //
 // How it got here from c_D 7.50 (+34 %; dp 0.178 Pa, +52 %; L_a 0.033 m, -61 %): controlled
 // runs, one change each from the row above it unless said, D/dx = 10:
