@@ -57,8 +57,11 @@ TEST(InterfaceImpedance, IsMinusTheJacobianOfTheLoadWhereTheDissipationIsFull) {
     ASSERT_GT(expected.norm(), 0.0) << a;
     EXPECT_LT((change - expected).norm(), 1e-9 * expected.norm())
         << a << ": load change " << change.transpose() << ", -Z dv " << expected.transpose();
-    for (std::size_t b = 0; b < interface.size(); ++b)
-      if (b != a) EXPECT_EQ(interface.force[b], before[b]) << a << " moved, " << b << " changed";
+    for (std::size_t b = 0; b < interface.size(); ++b) {
+      if (b != a) {
+        EXPECT_EQ(interface.force[b], before[b]) << a << " moved, " << b << " changed";
+      }
+    }
   }
 }
 
