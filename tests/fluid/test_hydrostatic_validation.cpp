@@ -38,8 +38,11 @@ const HydrostaticRun& hydrostatic_run() {
 // -3.47 % at the default 0.83 ms, -2.17 % at 0.42 ms, -0.69 % at 0.21 ms; -1.19 % at any step
 // without re-initialisation), which at the default step swamps the boundary treatment's error the
 // test bounds. The default step passed (+0.84 %) only while the 5 ms probe times cut the
-// advection steps, which changed their pattern. The spurious currents are tested at the default
-// step (hydrostatic_run): at 0.21 ms their energy is four times larger (0.198 J/m over 1-1.5 s).
+// advection steps, which changed their pattern. The cause and two remedies (not defaults, README
+// "Density re-initialisation"): the hydrostatic reconstruction alone gives -1.60 / -0.87 / -0.54 %
+// at the three steps, with the Shepard filter -1.02 % at the default step and -0.89 % at a
+// quarter. The spurious currents are tested at the default step (hydrostatic_run): at 0.21 ms
+// their energy is four times larger (0.198 J/m over 1-1.5 s).
 std::map<std::string, std::vector<double>> floor_pressure_at_short_advection_steps() {
   TempDir out("hydrostatic_short_steps");
   const auto result = run_scene(
