@@ -146,8 +146,9 @@ void FluidSystem<D>::update_configuration() {
 // c = 68.6 m/s) took pressure jumps of 1-3 kPa RMS at each re-initialisation against a floor
 // pressure of 11.8 kPa, and rang at 12-19 % of it; more often (shorter advection steps) rang more.
 // The filter averages the continuity equation's own density, so a uniform density stays uniform
-// however the particles sit, and it needs no free-surface clamp against the kernel's deficit:
-// the normalisation removes it. The same column rang at 0.7-2.9 %.
+// however the particles sit, and the normalisation removes the kernel's deficit at a free
+// surface. The free-surface clamp at rho_0 is kept all the same, against tension at the surface.
+// The same column rang at 0.7-2.9 %.
 template <int D>
 void FluidSystem<D>::shepard_density_filter() {
   FluidBody<D>& f = *fluid_;
